@@ -1,0 +1,39 @@
+# Thin wrapper around CMake and CTest.
+#   make            build everything into build/ (Release, -O3)
+#   make check      build and run every test
+#   make run        the main job: reproduce the paper's tables and figures into results/
+#   make bench      the benchmark suite
+#   make check-sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
+#   make clean      remove the build folders
+BUILD ?= build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+RESULTS ?= results
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure check run bench check-sanitize clean
+
+all: configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+deps:
+	@sh .ci/install-deps.sh
+
+configure: deps
+	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+check: all
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+run: all
+	$(BUILD)/experiments/reproduce --results $(RESULTS)
+
+bench: all
+	$(BUILD)/experiments/bench --output $(RESULTS)/bench.json
+
+check-sanitize: deps
+	@test -f build-sanitize/CMakeCache.txt || cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRLI_SANITIZE=ON
+	cmake --build build-sanitize -j$(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) -LE slow
+
+clean:
+	rm -rf $(BUILD) build-sanitize

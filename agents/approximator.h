@@ -1,0 +1,34 @@
+#pragma once
+// What the SARSA agent requires of a function approximator over the joint
+// state-action space (CMAC, instance-based, case-based). Points are given
+// in skewed coordinates: state variables first, then the action.
+//
+//   value(point)                       Q at one state-action point
+//   evaluate_candidates(state, q)      Q at every candidate action of the
+//                                      one-step search (the candidates are
+//                                      fixed at construction)
+//   begin_trial()                      clear the eligibility traces
+//   visit(point, decay, cutoff)        e <- decay * e (entries below cutoff
+//                                      dropped), then replacing traces at
+//                                      the visited point; a memory-based
+//                                      approximator may add a case here
+//   update(step)                       parameters += step * e (step = alpha delta)
+//   num_cases()                        memory size (0 for a CMAC)
+
+#include <concepts>
+#include <cstddef>
+
+namespace rli {
+
+template <class A>
+concept StateActionApproximator = requires(A& a, const A& ca, const double* p, double* q, double d) {
+  { ca.value(p) } -> std::convertible_to<double>;
+  ca.evaluate_candidates(p, q);
+  a.begin_trial();
+  a.visit(p, d, d);
+  a.update(d);
+  { ca.num_candidates() } -> std::convertible_to<std::size_t>;
+  { ca.num_cases() } -> std::convertible_to<std::size_t>;
+};
+
+}  // namespace rli

@@ -1,0 +1,247 @@
+#include "agents/cmac.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace rli {
+
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, sep)) {
+    const auto b = item.find_first_not_of(" \t");
+    const auto e = item.find_last_not_of(" \t");
+    out.push_back(b == std::string::npos ? std::string() : item.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+int parse_positive(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || v < 1)
+    throw std::invalid_argument("cmac.tilings: " + what + " must be a positive integer (got '" + text + "')");
+  return v;
+}
+
+std::uint64_t mix64(std::uint64_t x) {
+  x ^= x >> 33;
+  x *= 0xFF51AFD7ED558CCDULL;
+  x ^= x >> 33;
+  x *= 0xC4CEB9FE1A85EC53ULL;
+  x ^= x >> 33;
+  return x;
+}
+
+}  // namespace
+
+std::vector<TilingGroup> parse_tiling_groups(const std::string& spec, const std::vector<std::string>& names,
+                                             int intervals) {
+  if (intervals < 1) throw std::invalid_argument("cmac.intervals must be >= 1");
+  std::vector<TilingGroup> groups;
+  for (const std::string& g : split(spec, ';')) {
+    if (g.empty()) continue;
+    const auto colon = g.find(':');
+    if (colon == std::string::npos)
+      throw std::invalid_argument("cmac.tilings: group '" + g + "' must read COUNT:VAR,VAR,...");
+    TilingGroup group;
+    group.tilings = parse_positive(g.substr(0, colon), "the number of tilings");
+    for (const std::string& v : split(g.substr(colon + 1), ',')) {
+      std::string name = v;
+      int n = intervals;
+      if (const auto slash = v.find('/'); slash != std::string::npos) {
+        name = v.substr(0, slash);
+        n = parse_positive(v.substr(slash + 1), "the intervals of '" + name + "'");
+      }
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) {
+        std::string known;
+        for (const auto& k : names) known += (known.empty() ? "" : ", ") + k;
+        throw std::invalid_argument("cmac.tilings: no variable '" + name + "' (variables: " + known + ")");
+      }
+      const auto idx = static_cast<std::size_t>(it - names.begin());
+      if (std::find(group.variables.begin(), group.variables.end(), idx) != group.variables.end())
+        throw std::invalid_argument("cmac.tilings: variable '" + name + "' twice in group '" + g + "'");
+      group.variables.push_back(idx);
+      group.intervals.push_back(n);
+    }
+    if (group.variables.empty()) throw std::invalid_argument("cmac.tilings: group '" + g + "' lists no variable");
+    groups.push_back(std::move(group));
+  }
+  if (groups.empty()) throw std::invalid_argument("cmac.tilings: no tiling group given");
+  return groups;
+}
+
+TileOffsets parse_tile_offsets(const std::string& name) {
+  if (name == "uniform") return TileOffsets::uniform;
+  if (name == "asymmetric") return TileOffsets::asymmetric;
+  throw std::invalid_argument("cmac.offsets must be 'uniform' or 'asymmetric' (got '" + name + "')");
+}
+
+Cmac::Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
+           std::vector<double> candidates)
+    : parameters_(std::move(parameters)), ranges_(std::move(ranges)), state_size_(state_size) {
+  if (state_size_ > ranges_.size()) throw std::invalid_argument("cmac: state_size exceeds the number of variables");
+  const std::size_t action_size = ranges_.size() - state_size_;
+  if (action_size == 0) throw std::invalid_argument("cmac: the point needs at least one action variable");
+  if (candidates.size() % action_size != 0) throw std::invalid_argument("cmac: candidate list has the wrong size");
+  num_candidates_ = candidates.size() / action_size;
+  for (const auto& r : ranges_)
+    if (!(r.lo < r.hi)) throw std::invalid_argument("cmac: range of '" + r.name + "' is empty");
+
+  std::uint64_t next_key = 0;
+  std::size_t tiling_count = 0;
+  for (const TilingGroup& g : parameters_.groups) {
+    if (g.tilings < 1 || g.variables.size() != g.intervals.size() || g.variables.empty())
+      throw std::invalid_argument("cmac: malformed tiling group");
+    bool has_action = false;
+    for (std::size_t v : g.variables) {
+      if (v >= ranges_.size()) throw std::invalid_argument("cmac: a tiling names a variable that does not exist");
+      has_action = has_action || v >= state_size_;
+    }
+    for (int k = 0; k < g.tilings; ++k) {
+      Tiling t;
+      t.base = next_key;
+      std::uint64_t stride = 1;
+      // State axes first so a tiling's key splits into state + action parts.
+      for (int pass = 0; pass < 2; ++pass)
+        for (std::size_t j = 0; j < g.variables.size(); ++j) {
+          const std::size_t v = g.variables[j];
+          if ((pass == 0) != (v < state_size_)) continue;
+          const VariableRange& r = ranges_[v];
+          Axis a;
+          a.variable = v;
+          a.lo = r.lo;
+          a.scale = g.intervals[j] / (r.hi - r.lo);
+          a.periodic = r.periodic && parameters_.wrap_periodic;
+          a.tiles = g.intervals[j] + (a.periodic ? 0 : 1);
+          double offset = static_cast<double>(k) / g.tilings;
+          if (parameters_.offsets == TileOffsets::asymmetric)
+            offset = std::fmod(static_cast<double>(k) * (2.0 * static_cast<double>(j) + 1.0) / g.tilings, 1.0);
+          a.offset = offset;
+          a.stride = stride;
+          if (stride > std::numeric_limits<std::uint64_t>::max() / static_cast<std::uint64_t>(a.tiles))
+            throw std::invalid_argument("cmac: tiling too large");
+          stride *= static_cast<std::uint64_t>(a.tiles);
+          t.axes.push_back(a);
+          if (pass == 0) ++t.state_axes;
+        }
+      next_key += stride;
+      ++tiling_count;
+      (has_action ? action_tilings_ : state_tilings_).push_back(std::move(t));
+    }
+  }
+  if (tiling_count == 0) throw std::invalid_argument("cmac: no tilings");
+  if (parameters_.memory_size == 0) {
+    if (next_key > std::numeric_limits<std::uint32_t>::max() / 2)
+      throw std::invalid_argument("cmac: " + std::to_string(next_key) +
+                                  " tiles do not fit in memory; set cmac.memory_size to hash them");
+    weights_.assign(next_key, parameters_.initial_weight);
+  } else {
+    if (parameters_.memory_size > std::numeric_limits<std::uint32_t>::max() / 2)
+      throw std::invalid_argument("cmac.memory_size must be < 2^31");
+    weights_.assign(parameters_.memory_size, parameters_.initial_weight);
+  }
+  traces_.resize(weights_.size());
+  trace_value_ = 1.0 / static_cast<double>(tiling_count);  // eq. 12, footnote 4: |F| = N
+  scratch_keys_.resize(action_tilings_.size());
+
+  naive_candidates_ = candidates;
+  // Precompute the action part of every action tiling's key per candidate.
+  candidate_keys_.resize(action_tilings_.size() * num_candidates_);
+  std::vector<double> point(ranges_.size(), 0.0);
+  for (std::size_t c = 0; c < num_candidates_; ++c) {
+    std::copy_n(candidates.begin() + static_cast<std::ptrdiff_t>(c * action_size), action_size,
+                point.begin() + static_cast<std::ptrdiff_t>(state_size_));
+    for (std::size_t t = 0; t < action_tilings_.size(); ++t) {
+      const Tiling& tl = action_tilings_[t];
+      candidate_keys_[t * num_candidates_ + c] = key(tl, point.data(), tl.state_axes, tl.axes.size());
+    }
+  }
+}
+
+std::int64_t Cmac::coordinate(const Axis& a, double x) {
+  const double z = (x - a.lo) * a.scale + a.offset;
+  // Clamp before converting so extreme or non-finite inputs stay defined.
+  const double zc = std::clamp(z, -1.0, static_cast<double>(a.tiles) + 1.0);
+  auto c = static_cast<std::int64_t>(std::floor(zc));
+  if (a.periodic) {
+    c %= a.tiles;
+    if (c < 0) c += a.tiles;
+    return c;
+  }
+  return std::clamp<std::int64_t>(c, 0, a.tiles - 1);
+}
+
+std::uint64_t Cmac::key(const Tiling& t, const double* point, std::size_t first_axis, std::size_t end_axis) const {
+  std::uint64_t k = 0;
+  for (std::size_t i = first_axis; i < end_axis; ++i) {
+    const Axis& a = t.axes[i];
+    k += static_cast<std::uint64_t>(coordinate(a, point[a.variable])) * a.stride;
+  }
+  return k;
+}
+
+std::uint32_t Cmac::index(std::uint64_t key) const {
+  if (parameters_.memory_size == 0) return static_cast<std::uint32_t>(key);
+  return static_cast<std::uint32_t>(mix64(key) % parameters_.memory_size);
+}
+
+void Cmac::active_tiles(const double* point, std::uint32_t* tiles) const {
+  std::size_t n = 0;
+  for (const Tiling& t : state_tilings_) tiles[n++] = index(t.base + key(t, point, 0, t.axes.size()));
+  for (const Tiling& t : action_tilings_) tiles[n++] = index(t.base + key(t, point, 0, t.axes.size()));
+}
+
+double Cmac::value(const double* point) const {
+  double q = 0.0;
+  for (const Tiling& t : state_tilings_) q += weights_[index(t.base + key(t, point, 0, t.axes.size()))];
+  for (const Tiling& t : action_tilings_) q += weights_[index(t.base + key(t, point, 0, t.axes.size()))];
+  return q;
+}
+
+void Cmac::evaluate_candidates(const double* state, double* q) const {
+  double partial = 0.0;
+  for (const Tiling& t : state_tilings_) partial += weights_[index(t.base + key(t, state, 0, t.axes.size()))];
+  for (std::size_t t = 0; t < action_tilings_.size(); ++t) {
+    const Tiling& tl = action_tilings_[t];
+    scratch_keys_[t] = tl.base + key(tl, state, 0, tl.state_axes);
+  }
+  const std::size_t C = num_candidates_;
+  for (std::size_t c = 0; c < C; ++c) q[c] = partial;
+  // Same summation order per candidate as value(): tiling by tiling.
+  for (std::size_t t = 0; t < action_tilings_.size(); ++t) {
+    const std::uint64_t s = scratch_keys_[t];
+    const std::uint64_t* ck = &candidate_keys_[t * C];
+    for (std::size_t c = 0; c < C; ++c) q[c] += weights_[index(s + ck[c])];
+  }
+}
+
+void Cmac::evaluate_candidates_naive(const double* state, double* q) const {
+  std::vector<double> point(state, state + state_size_);
+  point.resize(ranges_.size());
+  for (std::size_t c = 0; c < num_candidates_; ++c) {
+    std::copy_n(naive_candidates_.begin() + static_cast<std::ptrdiff_t>(c * (ranges_.size() - state_size_)),
+                ranges_.size() - state_size_, point.begin() + static_cast<std::ptrdiff_t>(state_size_));
+    q[c] = value(point.data());
+  }
+}
+
+void Cmac::visit(const double* point, double decay, double cutoff) {
+  traces_.decay(decay, cutoff);
+  for (const Tiling& t : state_tilings_) traces_.replace(index(t.base + key(t, point, 0, t.axes.size())), trace_value_);
+  for (const Tiling& t : action_tilings_) traces_.replace(index(t.base + key(t, point, 0, t.axes.size())), trace_value_);
+}
+
+}  // namespace rli

@@ -1,0 +1,122 @@
+#pragma once
+// CMAC over the joint state-action space (section 3.3.2, eqs. 9-12).
+//
+// Tilings are data: groups of tilings, each group listing the variables it
+// covers, its number of tilings and the intervals per variable (Table 1:
+// "12:p,v,a;12:p,v;6:p;6:v", 12 intervals). Within a group of N tilings,
+// tiling k is displaced by k/N of a tile along every variable (`uniform`
+// offsets, the default) or by k(2i+1)/N along variable i (`asymmetric`,
+// Sutton's tiles); a variable of I intervals thus needs I+1 tiles, or I
+// when a periodic variable is tiled cyclically (doc/DECISIONS.md).
+// Weights live in one contiguous array, densely indexed, or hashed into
+// `memory_size` entries for layouts too large to store.
+//
+// Q(x, u) = sum of the weights of the one active tile per tiling (eq. 10),
+// summed in a fixed order: tilings without an action variable first, then
+// the others. The one-step search exploits that order: the action-free
+// tilings are summed once per state and only the action tilings are looked
+// up per candidate action, with the candidates' action tile offsets
+// precomputed (they are the same every step).
+// Traces are replacing (eq. 12): e = 1/|F| on the active tiles.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "agents/active_traces.h"
+#include "rlinterface/variable_range.h"
+
+namespace rli {
+
+struct TilingGroup {
+  int tilings = 1;
+  std::vector<std::size_t> variables;  // indices into the state-action point
+  std::vector<int> intervals;          // one per variable
+};
+
+// Parses "12:p,v,a;12:p,v;6:p;6:v" against variable names; every variable
+// gets `intervals` intervals unless written "p/10". Throws on bad input.
+std::vector<TilingGroup> parse_tiling_groups(const std::string& spec, const std::vector<std::string>& names,
+                                             int intervals);
+
+enum class TileOffsets { uniform, asymmetric };
+TileOffsets parse_tile_offsets(const std::string& name);
+
+struct CmacParameters {
+  std::vector<TilingGroup> groups;
+  TileOffsets offsets = TileOffsets::uniform;
+  std::size_t memory_size = 0;    // 0: one weight per tile; > 0: hash tiles into this many weights
+  bool wrap_periodic = false;     // tile periodic variables cyclically (the pendulum's angle)
+  double initial_weight = 0.0;
+};
+
+class Cmac {
+ public:
+  // `ranges`: every variable of the point (state variables, then action
+  // variables), in the coordinates the CMAC sees (after skewing).
+  // `candidates`: the action part of each candidate point of the one-step
+  // search, row after row (candidates.size() = count * action variables).
+  Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
+       std::vector<double> candidates);
+
+  std::size_t num_tilings() const { return state_tilings_.size() + action_tilings_.size(); }
+  std::size_t num_weights() const { return weights_.size(); }
+  std::size_t num_candidates() const { return num_candidates_; }
+  std::size_t point_size() const { return ranges_.size(); }
+
+  // Q at a state-action point (eq. 10).
+  double value(const double* point) const;
+  // Q at every candidate action for this state (the fast one-step search).
+  void evaluate_candidates(const double* state, double* q) const;
+  // The same by evaluating value() per candidate (reference for tests).
+  void evaluate_candidates_naive(const double* state, double* q) const;
+  // The active tile of every tiling, in summation order.
+  void active_tiles(const double* point, std::uint32_t* tiles) const;
+
+  // Learning (eqs. 11-12).
+  void begin_trial() { traces_.clear(); }
+  // e <- gamma lambda e, then e = 1/|F| on F(point) (replacing traces).
+  void visit(const double* point, double decay, double cutoff);
+  // w <- w + step e, step = alpha delta.
+  void update(double step) { traces_.add_to(weights_, step); }
+
+  std::vector<double>& weights() { return weights_; }
+  const std::vector<double>& weights() const { return weights_; }
+  const ActiveTraces& traces() const { return traces_; }
+  const CmacParameters& parameters() const { return parameters_; }
+  std::size_t num_cases() const { return 0; }  // a CMAC's memory does not grow
+
+ private:
+  struct Axis {
+    std::size_t variable;
+    double lo, scale, offset;  // coordinate = floor((x - lo) * scale + offset)
+    std::int64_t tiles;
+    std::uint64_t stride;
+    bool periodic;
+  };
+  struct Tiling {
+    std::uint64_t base;      // first key of this tiling
+    std::vector<Axis> axes;  // state axes first, then action axes
+    std::size_t state_axes = 0;
+  };
+
+  std::uint64_t key(const Tiling& t, const double* point, std::size_t first_axis, std::size_t end_axis) const;
+  std::uint32_t index(std::uint64_t key) const;
+  static std::int64_t coordinate(const Axis& a, double x);
+
+  CmacParameters parameters_;
+  std::vector<VariableRange> ranges_;
+  std::size_t state_size_;
+  std::size_t num_candidates_;
+  std::vector<Tiling> state_tilings_;   // no action variable
+  std::vector<Tiling> action_tilings_;  // at least one action variable
+  std::vector<std::uint64_t> candidate_keys_;  // [action tiling][candidate]
+  std::vector<double> naive_candidates_;       // the candidates' actions, for the naive path
+  std::vector<double> weights_;
+  ActiveTraces traces_;
+  double trace_value_;  // 1 / |F|
+  mutable std::vector<std::uint64_t> scratch_keys_;
+};
+
+}  // namespace rli

@@ -1,0 +1,163 @@
+#pragma once
+// SARSA(lambda) with a one-step search over candidate actions (Figures 1, 2,
+// 6, 7), generic over the function approximator. Implements:
+//  - the one-step search: Q at every candidate action, greedy, ties broken
+//    uniformly at random; with probability epsilon an action drawn uniformly
+//    from [a_min, a_max] instead (the epsilon-greedy policy, section 3.2);
+//  - the TD(lambda) update of eqs. 6-7 with the traces the approximator
+//    keeps (replacing traces, eqs. 12, 16, 22-23), in Figure 7's order:
+//    accumulate the gradient at (x, u), act, choose u', learn with
+//    delta = r + gamma Q(x', u') - Q(x, u), both evaluated with the current
+//    weights;
+//  - the skewing function applied to every state-action point (Figure 7);
+//  - on TERMINAL_STATE (a failure) the target is r alone: zero future value
+//    (doc/DECISIONS.md, "terminal backup"). A trial cut at the step limit is
+//    not terminal: the last update bootstraps from Q(x', u') as usual.
+// The hot path (one-step search and update) makes no virtual call and no
+// allocation; the virtual Agent interface is crossed once per step.
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "agents/approximator.h"
+#include "agents/skewing.h"
+#include "rlinterface/agent.h"
+#include "rlinterface/random.h"
+#include "rlinterface/real_vector.h"
+
+namespace rli {
+
+struct SarsaParameters {
+  double alpha = 0.1;    // learning rate (Tables 1-5)
+  double gamma = 0.99;   // discount factor
+  double lambda = 0.7;   // trace decay
+  double epsilon = 0.0;  // exploration probability (the paper uses 0)
+  double trace_cutoff = 1e-4;  // traces below this are dropped (doc/DECISIONS.md)
+  void validate() const;
+};
+
+// Thrown when a Q estimate or a TD error stops being finite.
+class DivergenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <StateActionApproximator Approximator>
+class SarsaAgent final : public Agent {
+ public:
+  // `candidates`: the unskewed candidate actions (one-dimensional actions);
+  // the approximator was built with their skewed values in the same order.
+  // `skewing` has one function per variable of the point (state, then action).
+  SarsaAgent(SarsaParameters parameters, Approximator approximator, std::vector<double> candidates,
+             Skewing skewing, std::size_t state_size, double action_min, double action_max, Random random)
+      : parameters_(parameters),
+        approximator_(std::move(approximator)),
+        candidates_(std::move(candidates)),
+        skewing_(std::move(skewing)),
+        state_size_(state_size),
+        action_min_(action_min),
+        action_max_(action_max),
+        random_(random),
+        q_(candidates_.size()),
+        ties_(candidates_.size()),
+        point_(state_size + 1),
+        next_point_(state_size + 1),
+        gamma_lambda_(parameters.gamma * parameters.lambda) {
+    parameters_.validate();
+    if (candidates_.empty() || approximator_.num_candidates() != candidates_.size())
+      throw std::invalid_argument("SarsaAgent: the approximator's candidates differ from the agent's");
+    if (skewing_.size() != state_size + 1) throw std::invalid_argument("SarsaAgent: one skewing function per variable");
+  }
+
+  std::unique_ptr<Action> start_trial(const Sensation& s) override {
+    approximator_.begin_trial();
+    const double u = choose(real_state(s, state_size_), point_);
+    approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
+    return make_action(u);
+  }
+
+  std::unique_ptr<Action> step(const Sensation* next_s, double reward) override {
+    const double q_t = approximator_.value(point_.data());  // Q(x, u) with the current weights
+    if (next_s == TERMINAL_STATE) {
+      learn(reward - q_t);  // zero future value at a failure
+      return nullptr;
+    }
+    const double u = choose(real_state(*next_s, state_size_), next_point_);
+    learn(reward + parameters_.gamma * chosen_q_ - q_t);
+    point_.swap(next_point_);
+    approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
+    return make_action(u);
+  }
+
+  Approximator& approximator() { return approximator_; }
+  const Approximator& approximator() const { return approximator_; }
+  const SarsaParameters& parameters() const { return parameters_; }
+  std::size_t num_cases() const { return approximator_.num_cases(); }
+
+ private:
+  // The epsilon-greedy one-step search at state x. Writes the skewed point
+  // of the chosen action into `point`, its Q into chosen_q_, and returns the
+  // unskewed action.
+  double choose(const RealVector& x, std::vector<double>& point) {
+    skewing_.apply(x.span(), std::span<double>(point.data(), state_size_));
+    if (parameters_.epsilon > 0.0 && random_.uniform() < parameters_.epsilon) {
+      const double u = random_.uniform(action_min_, action_max_);
+      point[state_size_] = skewing_[state_size_](u);
+      chosen_q_ = approximator_.value(point.data());
+      check_finite(chosen_q_);
+      return u;
+    }
+    approximator_.evaluate_candidates(point.data(), q_.data());
+    double best = q_[0];
+    std::size_t n_ties = 0;
+    for (std::size_t c = 0; c < q_.size(); ++c) {
+      if (q_[c] > best) {
+        best = q_[c];
+        n_ties = 0;
+      }
+      if (q_[c] == best) ties_[n_ties++] = c;
+    }
+    check_finite(best);
+    const std::size_t pick = n_ties == 1 ? ties_[0] : ties_[random_.below(n_ties)];
+    point[state_size_] = approximator_skewed_candidate(pick);
+    chosen_q_ = q_[pick];
+    return candidates_[pick];
+  }
+
+  double approximator_skewed_candidate(std::size_t c) const { return skewing_[state_size_](candidates_[c]); }
+
+  void learn(double delta) {
+    if (!std::isfinite(delta)) check_finite(delta);
+    approximator_.update(parameters_.alpha * delta);
+  }
+
+  static void check_finite(double v) {
+    if (!std::isfinite(v)) {
+      std::ostringstream m;
+      m << "diverged: a Q estimate or TD error became " << v;
+      throw DivergenceError(m.str());
+    }
+  }
+
+  static std::unique_ptr<Action> make_action(double u) { return std::make_unique<RealAction>(RealVector{u}); }
+
+  SarsaParameters parameters_;
+  Approximator approximator_;
+  std::vector<double> candidates_;
+  Skewing skewing_;
+  std::size_t state_size_;
+  double action_min_, action_max_;
+  Random random_;
+  std::vector<double> q_;
+  std::vector<std::size_t> ties_;
+  std::vector<double> point_, next_point_;
+  double gamma_lambda_;
+  double chosen_q_ = 0.0;
+};
+
+}  // namespace rli

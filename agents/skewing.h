@@ -1,0 +1,64 @@
+#pragma once
+// Skewing functions (section 4, Figures 5-7 and 12): a per-variable
+// transform applied to the state-action point before any function
+// approximator sees it, so a uniform approximator gets non-uniform
+// resolution. The paper's family is the signed k-th root
+//     s(x) = c + h sign(z) |z|^(1/k),   z = (x - c) / h,
+// on the variable normalised by its range [c - h, c + h] and mapped back, so
+// that the range's end points and centre are fixed points (doc/DECISIONS.md,
+// "skewing normalisation"); `raw` applies sign(x)|x|^(1/k) to the value as it
+// is. Any monotone user function can be supplied.
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "rlinterface/variable_range.h"
+
+namespace rli {
+
+class SkewingFunction {
+ public:
+  enum class Normalisation { range, raw };
+
+  static SkewingFunction identity();
+  // The signed k-th root, k > 0 (k = 1 is the identity).
+  static SkewingFunction root(double k, const VariableRange& range,
+                              Normalisation normalisation = Normalisation::range);
+  // A user's function (monotone increasing), with its inverse if known.
+  static SkewingFunction custom(std::function<double(double)> f,
+                                std::function<double(double)> inverse = {});
+
+  double operator()(double x) const;
+  double inverse(double y) const;  // throws std::logic_error if unavailable
+  bool is_identity() const { return kind_ == Kind::identity; }
+  // The variable's range in skewed coordinates: [s(lo), s(hi)].
+  VariableRange skewed_range(const VariableRange& range) const;
+
+ private:
+  enum class Kind { identity, root, custom };
+  Kind kind_ = Kind::identity;
+  double exponent_ = 1.0;  // 1/k
+  double centre_ = 0.0, half_ = 1.0;
+  std::function<double(double)> f_, inverse_;
+};
+
+// One skewing function per variable of the state-action point.
+class Skewing {
+ public:
+  Skewing() = default;
+  explicit Skewing(std::vector<SkewingFunction> functions) : functions_(std::move(functions)) {}
+  // Identity on n variables.
+  static Skewing uniform(std::size_t n) { return Skewing(std::vector<SkewingFunction>(n)); }
+
+  std::size_t size() const { return functions_.size(); }
+  const SkewingFunction& operator[](std::size_t i) const { return functions_[i]; }
+  // out[i] = s_i(in[first + i]) for the variables [first, first + out.size()).
+  void apply(std::span<const double> in, std::span<double> out, std::size_t first = 0) const;
+  std::vector<VariableRange> skewed_ranges(const std::vector<VariableRange>& ranges) const;
+
+ private:
+  std::vector<SkewingFunction> functions_;
+};
+
+}  // namespace rli

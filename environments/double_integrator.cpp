@@ -1,0 +1,71 @@
+#include "environments/double_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rli {
+
+void DoubleIntegratorParameters::validate() const {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("double_integrator." + what); };
+  if (!(dt > 0.0)) fail("dt must be > 0");
+  if (substeps < 1) fail("substeps must be >= 1");
+  if (!(a_min < a_max)) fail("a_min must be < a_max");
+  if (!(p_bound > 0.0)) fail("p_bound must be > 0");
+  if (!(v_bound > 0.0)) fail("v_bound must be > 0");
+  if (!(failure_penalty >= 0.0)) fail("failure_penalty must be >= 0");
+  if (!std::isfinite(p0) || !std::isfinite(v0)) fail("p0 and v0 must be finite");
+}
+
+DoubleIntegrator::DoubleIntegrator(DoubleIntegratorParameters parameters) : parameters_(parameters) {
+  parameters_.validate();
+}
+
+VariableRange DoubleIntegrator::state_variable(std::size_t i, const DoubleIntegratorParameters& p) {
+  if (i == 0) return {"p", -p.p_bound, p.p_bound, false};
+  return {"v", -p.v_bound, p.v_bound, false};
+}
+
+VariableRange DoubleIntegrator::action_variable(const DoubleIntegratorParameters& p) {
+  return {"a", p.a_min, p.a_max, false};
+}
+
+std::unique_ptr<Sensation> DoubleIntegrator::start_trial() {
+  x_ = RealVector{parameters_.p0, parameters_.v0};
+  return std::make_unique<RealSensation>(x_);
+}
+
+double DoubleIntegrator::advance(RealVector& x, double a, bool& out_of_bounds) const {
+  const auto& P = parameters_;
+  a = std::clamp(a, P.a_min, P.a_max);
+  double p = x[0], v = x[1], cost = 0.0;
+  out_of_bounds = false;
+  for (int i = 0; i < P.substeps; ++i) {
+    cost += (p * p + a * a) * P.dt;  // left Riemann sum of the quadratic cost
+    v += a * P.dt;                   // velocity first ...
+    p += v * P.dt;                   // ... then position with the new velocity
+    if (P.check_every_substep && (std::abs(p) > P.p_bound || std::abs(v) > P.v_bound)) {
+      out_of_bounds = true;
+      break;
+    }
+  }
+  if (std::abs(p) > P.p_bound || std::abs(v) > P.v_bound) out_of_bounds = true;
+  x[0] = p;
+  x[1] = v;
+  return cost;
+}
+
+void DoubleIntegrator::step(const Action& action, std::unique_ptr<Sensation>& next_s, double& reward) {
+  bool out = false;
+  const double cost = advance(x_, real_action(action, 1)[0], out);
+  if (out) {
+    reward = -(cost + parameters_.failure_penalty);
+    next_s.reset();  // TERMINAL_STATE
+    return;
+  }
+  reward = -cost;
+  set_real_sensation(next_s, x_);
+}
+
+}  // namespace rli

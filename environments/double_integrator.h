@@ -1,0 +1,55 @@
+#pragma once
+// The double integrator of section 5.1: a unit mass on a line, dp/dt = v,
+// dv/dt = a (eqs. 24-25), cost p^2 + a^2 (Q = diag(0, 1) on [v p], R = 1).
+//
+// Integration (doc/DECISIONS.md, "integration and cost"): each decision step
+// holds the action for `substeps` Euler steps of `dt`, updating v first and
+// then p with the new v (semi-implicit Euler); the decision step's cost is
+// the left Riemann sum of the quadratic cost, sum (p^2 + a^2) dt, with p
+// taken before each integration step. This reading reproduces the paper's
+// LQR figure of 1.4293 (Table 6, "Optimal").
+// The sensation is (p, v); the action (a), clipped to [a_min, a_max].
+
+#include "rlinterface/environment.h"
+#include "rlinterface/real_vector.h"
+#include "rlinterface/variable_range.h"
+
+namespace rli {
+
+struct DoubleIntegratorParameters {
+  double dt = 0.05;              // integration step, s (section 5.1)
+  int substeps = 4;              // integration steps per decision step
+  double p0 = 1.0;               // start position
+  double v0 = 0.0;               // start velocity
+  double a_min = -1.0;           // action bounds
+  double a_max = 1.0;
+  double p_bound = 1.0;          // out of bounds when |p| > p_bound ...
+  double v_bound = 1.0;          // ... or |v| > v_bound
+  double failure_penalty = 50.0; // extra cost on leaving the bounds (section 5.1)
+  bool check_every_substep = false;  // bounds after every integration step, else once per decision step
+  void validate() const;
+};
+
+class DoubleIntegrator final : public Environment {
+ public:
+  explicit DoubleIntegrator(DoubleIntegratorParameters parameters = {});
+
+  std::unique_ptr<Sensation> start_trial() override;
+  void step(const Action& a, std::unique_ptr<Sensation>& next_s, double& reward) override;
+
+  // The value-level transition behind step(): advances `x` = (p, v) by one
+  // decision step under action `a` (clipped); returns the decision step's
+  // cost (without the penalty) and sets `out_of_bounds`.
+  double advance(RealVector& x, double a, bool& out_of_bounds) const;
+
+  const DoubleIntegratorParameters& parameters() const { return parameters_; }
+  static VariableRange state_variable(std::size_t i, const DoubleIntegratorParameters& p);
+  static VariableRange action_variable(const DoubleIntegratorParameters& p);
+  static constexpr std::size_t kStateSize = 2;
+
+ private:
+  DoubleIntegratorParameters parameters_;
+  RealVector x_{0.0, 0.0};
+};
+
+}  // namespace rli

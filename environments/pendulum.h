@@ -1,0 +1,62 @@
+#pragma once
+// The pendulum swing-up of section 5.2: a bar of mass m and length l held at
+// one end, theta = 0 upright, dw/dt = 3/4 (alpha + m l g sin theta) / (m l^2),
+// dtheta/dt = w (eq. 29); cost (D_2pi theta)^2 + w^2 + alpha^2 with the angle
+// difference taken modulo 2 pi (footnote 11).
+//
+// Integration as for the double integrator (doc/DECISIONS.md): `substeps`
+// semi-implicit Euler steps of `dt` per decision step, w first, then theta
+// with the new w, theta wrapped into [-pi, pi) after each step; the cost is
+// the left Riemann sum over the decision step.
+// A trial fails when the angular velocity leaves its bound: |w| > w_bound by
+// default, or w > w_bound as the paper prints it (signed_bound = true).
+// The paper names no penalty for failing here; failure_penalty adds one.
+
+#include "rlinterface/environment.h"
+#include "rlinterface/real_vector.h"
+#include "rlinterface/variable_range.h"
+
+namespace rli {
+
+struct PendulumParameters {
+  double dt = 0.05;              // integration step, s (section 5.2)
+  int substeps = 4;              // integration steps per decision step
+  double theta0 = -3.14159265358979323846;  // start hanging down
+  double omega0 = 0.0;
+  double alpha_min = -3.0;       // action (angular acceleration) bounds
+  double alpha_max = 3.0;
+  double mass = 1.0 / 3.0;       // m
+  double length = 1.5;           // l
+  double gravity = 9.8;          // g
+  double omega_bound = 2.0 * 3.14159265358979323846;  // fails beyond this
+  bool signed_bound = false;     // true: fail only when w > w_bound (the paper's literal text)
+  double failure_penalty = 0.0;  // extra cost on failing (none in the paper's text)
+  bool check_every_substep = false;
+  void validate() const;
+};
+
+class Pendulum final : public Environment {
+ public:
+  explicit Pendulum(PendulumParameters parameters = {});
+
+  std::unique_ptr<Sensation> start_trial() override;
+  void step(const Action& a, std::unique_ptr<Sensation>& next_s, double& reward) override;
+
+  // One decision step on x = (theta, omega); returns its cost (no penalty).
+  double advance(RealVector& x, double alpha, bool& out_of_bounds) const;
+
+  const PendulumParameters& parameters() const { return parameters_; }
+  static VariableRange state_variable(std::size_t i, const PendulumParameters& p);
+  static VariableRange action_variable(const PendulumParameters& p);
+  static constexpr std::size_t kStateSize = 2;
+
+  // theta wrapped into [-pi, pi): the modulo-2pi angle difference from 0.
+  static double wrap_angle(double theta);
+
+ private:
+  bool out_of_bounds(double omega) const;
+  PendulumParameters parameters_;
+  RealVector x_{0.0, 0.0};
+};
+
+}  // namespace rli

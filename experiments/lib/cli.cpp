@@ -1,0 +1,38 @@
+#include "lib/cli.h"
+
+#include <exception>
+#include <iostream>
+
+namespace po = boost::program_options;
+
+namespace rli::cli {
+
+int guarded_main(const std::string& name, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << name << ": error: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const po::error& e) {
+    std::cerr << name << ": error: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << name << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+bool parse_command_line(int argc, char* argv[], const po::options_description& options, po::variables_map& vm) {
+  po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
+  if (vm.count("help")) {
+    std::cout << options << "\n";
+    return false;
+  }
+  po::notify(vm);
+  return true;
+}
+
+}  // namespace rli::cli

@@ -1,0 +1,33 @@
+#pragma once
+// Command-line plumbing shared by every experiment main: one-line errors,
+// exit status 2 for usage errors and 1 for runtime failures, --help.
+
+#include <boost/program_options.hpp>
+#include <functional>
+#include <string>
+
+namespace rli::cli {
+
+// A mistake in the command line or a configuration file (exit status 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs body() and turns every exception into one line on stderr:
+// "NAME: error: ..." with exit status 2 (usage) or 1 (runtime).
+int guarded_main(const std::string& name, const std::function<int()>& body);
+
+// Parses argv into vm; prints the help and returns false on --help.
+// Unknown options and malformed values raise UsageError.
+bool parse_command_line(int argc, char* argv[], const boost::program_options::options_description& options,
+                        boost::program_options::variables_map& vm);
+
+template <class T>
+void require_range(const std::string& option, T value, T lo, T hi) {
+  if (!(value >= lo && value <= hi))
+    throw UsageError(option + " = " + std::to_string(value) + " is out of range; accepted: [" + std::to_string(lo) +
+                     ", " + std::to_string(hi) + "]");
+}
+
+}  // namespace rli::cli

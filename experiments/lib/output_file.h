@@ -1,0 +1,27 @@
+#pragma once
+// A result file written under a temporary name and renamed into place by
+// commit(), so no partial file ever looks complete. Without commit() (an
+// error, an interruption) the temporary file is removed.
+
+#include <filesystem>
+#include <fstream>
+
+namespace rli {
+
+class OutputFile {
+ public:
+  explicit OutputFile(std::filesystem::path path);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  std::ostream& stream() { return out_; }
+  void commit();  // flush, check, rename into place; throws on failure
+
+ private:
+  std::filesystem::path path_, temporary_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+}  // namespace rli

@@ -1,0 +1,16 @@
+# Each test is one Boost.Test executable registered with CTest.
+# rli_add_test(NAME name SOURCES a.cpp ... LIBS lib ... [LABELS l ...])
+function(rli_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} Boost::unit_test_framework rli_options)
+  target_compile_definitions(${T_NAME} PRIVATE BOOST_TEST_DYN_LINK)
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  if(T_LABELS)
+    set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/core.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/memory.cmake OPTIONAL)
