@@ -1,0 +1,40 @@
+// Learning-curve figures like the paper's Figures 13, 14 (double integrator)
+// and 16, 17 (pendulum): mean per trial across replications with +-1
+// standard-error bars (the paper's "standard deviations of the mean"),
+// uniform configurations in the left column, non-uniform in the right, one
+// row per approximator present. Rendered by gnuplot to PNG and SVG from
+// generated data and script files that stay in the results folder.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/claims.h"
+
+namespace rli::report {
+
+struct FigureOptions {
+  std::string gnuplot = "gnuplot";  // executable, looked up on PATH
+  bool render = true;               // false: write data and scripts only
+};
+
+struct FigureFile {
+  std::string name;         // e.g. "fig13_steps_double_integrator"
+  std::string caption;      // for the report
+  bool rendered = false;    // PNG and SVG exist
+};
+
+// True if `gnuplot --version` runs successfully.
+bool gnuplot_available(const std::string& gnuplot);
+
+// Writes plot_data/<configuration>.dat for every learner, one script per
+// figure whose environment has at least one learner, and (if options.render)
+// runs gnuplot on each. lqr_cost, if given, is drawn as a reference line on
+// the double-integrator cost figure. Throws std::runtime_error if gnuplot is
+// missing or fails (the message names the script and its log file).
+std::vector<FigureFile> write_figures(const std::filesystem::path& results_dir, const AnalysisMap& analyses,
+                                      std::optional<double> lqr_cost, const FigureOptions& options);
+
+}  // namespace rli::report

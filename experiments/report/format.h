@@ -1,0 +1,23 @@
+// Small text-formatting helpers shared by the report writers.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace rli::report {
+
+// Fixed-point with `decimals` digits; "nan", "inf", "-inf" for non-finite.
+std::string fixed(double value, int decimals);
+
+// A trial number, or `none` when absent.
+std::string trial_or(std::optional<int> trial, std::string_view none = "never");
+
+// Human-readable label for a configuration id, e.g.
+// "pendulum/cmac/nonuniform" -> "pendulum, CMAC, non-uniform".
+std::string configuration_label(std::string_view id);
+
+// Label without the environment, e.g. "CMAC, non-uniform".
+std::string approximator_label(std::string_view id);
+
+}  // namespace rli::report

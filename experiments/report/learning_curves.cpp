@@ -1,0 +1,95 @@
+#include "report/learning_curves.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace rli::report {
+
+std::vector<TrialPoint> learning_curve(std::span<const TrialRow> rows) {
+  struct Samples {
+    std::vector<double> steps;
+    std::vector<double> cost;
+    std::size_t in_bounds = 0;
+  };
+  std::map<int, Samples> by_trial;
+  for (const TrialRow& row : rows) {
+    Samples& s = by_trial[row.trial];
+    s.steps.push_back(static_cast<double>(row.steps));
+    s.cost.push_back(row.cost);
+    if (row.in_bounds) ++s.in_bounds;
+  }
+  std::vector<TrialPoint> curve;
+  curve.reserve(by_trial.size());
+  for (const auto& [trial, s] : by_trial) {
+    curve.push_back(TrialPoint{.trial = trial,
+                               .steps = summarize(s.steps),
+                               .cost = summarize(s.cost),
+                               .in_bounds = s.in_bounds});
+  }
+  return curve;
+}
+
+std::size_t replication_count(std::span<const TrialRow> rows) {
+  std::set<int> replications;
+  for (const TrialRow& row : rows) replications.insert(row.replication);
+  return replications.size();
+}
+
+namespace {
+bool all_in_bounds(const TrialPoint& p, std::size_t replications) {
+  return p.cost.n == replications && p.in_bounds == replications;
+}
+}  // namespace
+
+std::optional<int> first_all_in_bounds(std::span<const TrialPoint> curve, std::size_t replications) {
+  for (const TrialPoint& p : curve) {
+    if (all_in_bounds(p, replications)) return p.trial;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> last_not_all_in_bounds(std::span<const TrialPoint> curve, std::size_t replications) {
+  for (auto it = curve.rbegin(); it != curve.rend(); ++it) {
+    if (!all_in_bounds(*it, replications)) return it->trial;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> stabilisation_trial(std::span<const TrialPoint> curve, const StabilisationRule& rule) {
+  if (curve.empty() || rule.window == 0) return std::nullopt;
+  const std::size_t window = std::min(rule.window, curve.size());
+  double final_average = 0.0;
+  for (std::size_t i = curve.size() - window; i < curve.size(); ++i) final_average += curve[i].cost.mean;
+  final_average /= static_cast<double>(window);
+  const double band = rule.tolerance * std::abs(final_average);
+  std::optional<int> stable_from;
+  // Walk backwards while the curve stays inside the band.
+  for (auto it = curve.rbegin(); it != curve.rend(); ++it) {
+    if (std::abs(it->cost.mean - final_average) > band) break;
+    stable_from = it->trial;
+  }
+  return stable_from;
+}
+
+const TrialPoint* CurveAnalysis::at_report_trial() const {
+  if (result == nullptr) return nullptr;
+  for (const TrialPoint& p : curve) {
+    if (p.trial == result->report_trial) return &p;
+  }
+  return nullptr;
+}
+
+CurveAnalysis analyse_curve(const ConfigurationResult& result, const StabilisationRule& rule) {
+  CurveAnalysis a;
+  a.result = &result;
+  a.curve = learning_curve(result.rows);
+  a.replications = replication_count(result.rows);
+  a.first_all_in_bounds = first_all_in_bounds(a.curve, a.replications);
+  a.last_not_all_in_bounds = last_not_all_in_bounds(a.curve, a.replications);
+  a.stabilisation = stabilisation_trial(a.curve, rule);
+  return a;
+}
+
+}  // namespace rli::report
