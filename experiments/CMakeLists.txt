@@ -2,12 +2,34 @@
 set(RLI_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/configs)
 
 add_library(experiments_lib STATIC
+  lib/agent_factory.h
   lib/cli.cpp lib/cli.h
-  lib/output_file.cpp lib/output_file.h)
+  lib/config.cpp lib/config.h
+  lib/experiment_main.cpp lib/experiment_main.h
+  lib/factory.cpp lib/factory.h
+  lib/interrupt.cpp lib/interrupt.h
+  lib/output_file.cpp lib/output_file.h
+  lib/progress.cpp lib/progress.h
+  lib/results_io.cpp lib/results_io.h
+  lib/runner.cpp lib/runner.h)
 target_include_directories(experiments_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(experiments_lib PUBLIC agents environments rlinterface Boost::program_options
-  nlohmann_json::nlohmann_json Threads::Threads)
+  nlohmann_json::nlohmann_json Threads::Threads rli_report)
+include(${CMAKE_CURRENT_SOURCE_DIR}/lib/memory_agents.cmake OPTIONAL)
+# The commit a result was produced from, recorded in summary.json.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short HEAD
+  OUTPUT_VARIABLE RLI_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(RLI_GIT_COMMIT)
+  set_source_files_properties(lib/results_io.cpp PROPERTIES COMPILE_DEFINITIONS RLI_GIT_COMMIT="${RLI_GIT_COMMIT}")
+endif()
+
+add_subdirectory(report)
 target_compile_definitions(experiments_lib PUBLIC RLI_CONFIG_DIR="${RLI_CONFIG_DIR}")
 
 add_executable(lqr lqr.cpp)
 target_link_libraries(lqr PRIVATE experiments_lib)
+
+foreach(main double_integrator_cmac pendulum_cmac)
+  add_executable(${main} ${main}.cpp)
+  target_link_libraries(${main} PRIVATE experiments_lib)
+endforeach()

@@ -1,0 +1,139 @@
+#include "lib/runner.h"
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "lib/factory.h"
+#include "rlinterface/simulation.h"
+
+namespace rli {
+
+namespace {
+
+// Ends the trial at the step limit with a terminal state (time_limit_terminal).
+class TimeLimit final : public Environment {
+ public:
+  TimeLimit(Environment& inner, int limit) : inner_(inner), limit_(limit) {}
+  std::unique_ptr<Sensation> start_trial() override {
+    t_ = 0;
+    timed_out = false;
+    return inner_.start_trial();
+  }
+  void step(const Action& a, std::unique_ptr<Sensation>& next_s, double& reward) override {
+    inner_.step(a, next_s, reward);
+    if (++t_ >= limit_ && next_s) {
+      next_s.reset();
+      timed_out = true;
+    }
+  }
+  bool timed_out = false;
+
+ private:
+  Environment& inner_;
+  int limit_;
+  int t_ = 0;
+};
+
+// Accumulates each trial's cost and whether it ended at a terminal state.
+class TrialSimulation final : public Simulation {
+ public:
+  void collect_data(const Sensation&, const Action&, const Sensation* next_s, double reward) override {
+    cost -= reward;
+    if (next_s == TERMINAL_STATE) terminal = true;
+  }
+  void reset() {
+    cost = 0.0;
+    terminal = false;
+  }
+  double cost = 0.0;
+  bool terminal = false;
+};
+
+}  // namespace
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+ReplicationResult run_replication(const ExperimentConfig& c, int replication, const std::atomic<bool>* stop) {
+  ReplicationResult result;
+  result.trials.reserve(static_cast<std::size_t>(c.trials));
+  auto environment = make_environment(c);
+  BuiltAgent agent = make_agent(c, static_cast<std::uint64_t>(replication));
+  TimeLimit limited(*environment, c.max_steps);
+  Environment& env = c.time_limit_terminal ? static_cast<Environment&>(limited) : *environment;
+  TrialSimulation sim;
+  sim.init(*agent.agent, env);
+  for (int t = 1; t <= c.trials; ++t) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) return result;  // unfinished
+    sim.reset();
+    try {
+      sim.trials(1, c.max_steps);
+    } catch (const DivergenceError& e) {
+      result.diverged = true;
+      result.message = c.id() + ", replication " + std::to_string(replication) + ", trial " + std::to_string(t) +
+                       ": " + e.what();
+      result.finished = true;
+      return result;
+    }
+    TrialRecord r;
+    r.steps = static_cast<int>(sim.trial_steps());
+    r.cost = sim.cost;
+    r.cases = agent.num_cases();
+    r.in_bounds = !sim.terminal || (c.time_limit_terminal && limited.timed_out);
+    result.trials.push_back(r);
+  }
+  result.finished = true;
+  return result;
+}
+
+RunResult run_experiment(const ExperimentConfig& c, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  RunResult run;
+  const int n = c.replications;
+  run.replications.resize(static_cast<std::size_t>(n));
+  std::atomic<int> next{0}, done{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const int r = next.fetch_add(1);
+      if (r >= n) return;
+      if (!options.skip.empty() && options.skip[static_cast<std::size_t>(r)]) {
+        done.fetch_add(1);
+        continue;
+      }
+      try {
+        run.replications[static_cast<std::size_t>(r)] = run_replication(c, r, options.stop);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next.store(n);
+      }
+      done.fetch_add(1);
+    }
+  };
+  const int threads = std::min(resolve_threads(c.threads), n);
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (options.progress) {
+    while (done.load() < n && !error) {
+      options.progress({done.load(), n, elapsed()});
+      for (int i = 0; i < 10 && done.load() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  if (options.progress) options.progress({done.load(), n, elapsed()});
+  run.wall_seconds = elapsed();
+  if (options.stop != nullptr && options.stop->load()) run.interrupted = true;
+  return run;
+}
+
+}  // namespace rli

@@ -1,0 +1,59 @@
+#pragma once
+// The experiment runner: N replications of M trials of one configuration,
+// replications spread over worker threads. Replication r builds its own
+// environment and agent and seeds its generator from (seed, r); results are
+// stored by replication index, so the output is identical for any thread
+// count.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lib/config.h"
+
+namespace rli {
+
+struct TrialRecord {
+  int steps = 0;
+  double cost = 0.0;       // negative sum of rewards, penalties included
+  std::size_t cases = 0;   // memory size after the trial (0 for CMAC / LQR)
+  bool in_bounds = false;  // the trial did not end by failing
+};
+
+struct ReplicationResult {
+  std::vector<TrialRecord> trials;
+  bool finished = false;
+  bool diverged = false;   // stopped early: a Q estimate or TD error became non-finite
+  std::string message;     // why it stopped, when it did
+};
+
+struct RunResult {
+  std::vector<ReplicationResult> replications;
+  double wall_seconds = 0.0;
+  bool interrupted = false;
+};
+
+// Progress of a run, reported from the calling thread about twice a second.
+struct Progress {
+  int replications_done = 0;
+  int replications_total = 0;
+  double elapsed_seconds = 0.0;
+};
+
+struct RunOptions {
+  std::function<void(const Progress&)> progress;  // may be empty
+  const std::atomic<bool>* stop = nullptr;        // set to stop after the current trials
+  std::vector<bool> skip;                         // replications already done (resume)
+};
+
+// Runs one replication in the calling thread.
+ReplicationResult run_replication(const ExperimentConfig& c, int replication,
+                                  const std::atomic<bool>* stop = nullptr);
+
+RunResult run_experiment(const ExperimentConfig& c, const RunOptions& options = {});
+
+int resolve_threads(int requested);
+
+}  // namespace rli
