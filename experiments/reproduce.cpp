@@ -1,0 +1,136 @@
+// reproduce: the main job. Runs every configuration of Tables 6 and 7 (the
+// LQR row; CMAC, instance-based and case-based, uniform and non-uniform, on
+// the double integrator and the pendulum) with 36 replications each, writes
+// the per-trial CSVs and summary.json into the results folder, and renders
+// REPORT.md with the figures (experiments/report).
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "lib/cli.h"
+#include "lib/config.h"
+#include "lib/interrupt.h"
+#include "lib/progress.h"
+#include "lib/results_io.h"
+#include "lib/runner.h"
+#include "report/report.h"
+
+namespace po = boost::program_options;
+
+namespace {
+
+struct Entry {
+  const char* environment;
+  const char* approximator;  // the INI file is experiments/configs/<environment>_<approximator>.ini
+  const char* skewing;       // nullptr: not applicable (LQR)
+  std::string id() const {
+    return std::string(environment) + "/" + approximator + (skewing ? std::string("/") + skewing : "");
+  }
+  std::string config() const { return std::string(environment) + "_" + approximator + ".ini"; }
+};
+
+// Tables 6 and 7, in the paper's order.
+const Entry kEntries[] = {
+    {"double_integrator", "lqr", nullptr},
+    {"double_integrator", "cmac", "uniform"},           {"double_integrator", "cmac", "nonuniform"},
+    {"double_integrator", "instance_based", "uniform"}, {"double_integrator", "instance_based", "nonuniform"},
+    {"double_integrator", "case_based", "uniform"},     {"double_integrator", "case_based", "nonuniform"},
+    {"pendulum", "cmac", "uniform"},                    {"pendulum", "cmac", "nonuniform"},
+    {"pendulum", "instance_based", "uniform"},          {"pendulum", "instance_based", "nonuniform"},
+    {"pendulum", "case_based", "uniform"},              {"pendulum", "case_based", "nonuniform"},
+};
+
+std::string file_name(std::string id) {
+  for (char& ch : id)
+    if (ch == '/') ch = '_';
+  return id;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  return rli::cli::guarded_main("reproduce", [&]() -> int {
+    std::string results = "results", only;
+    int replications = 36, threads = 0;
+    std::uint64_t seed = 1997;
+    bool quick = false, no_figures = false;
+    po::options_description options(
+        "reproduce: runs every configuration of the paper's Tables 6 and 7 and writes the report.\n\n"
+        "Usage: reproduce [--results DIR] [--quick] [options]\n\nOptions");
+    options.add_options()
+        ("help,h", "print this help and exit")
+        ("results,r", po::value(&results)->default_value(results),
+         "output folder: one <configuration>.csv each, summary.json, REPORT.md, figures")
+        ("replications", po::value(&replications)->default_value(replications), "replications per configuration (>= 1)")
+        ("seed", po::value(&seed)->default_value(seed), "base seed (replication r uses the stream (seed, r))")
+        ("threads", po::value(&threads)->default_value(threads), "worker threads, 0 = all cores (results do not depend on it)")
+        ("quick", po::bool_switch(&quick), "smoke run: 2 replications, 10 trials per configuration")
+        ("only", po::value(&only)->default_value(only), "run only configurations whose id contains this text")
+        ("no-figures", po::bool_switch(&no_figures), "write the report without calling gnuplot");
+    po::variables_map vm;
+    if (!rli::cli::parse_command_line(argc, argv, options, vm)) return 0;
+    rli::cli::require_range("--replications", replications, 1, 1000000);
+    rli::cli::require_range("--threads", threads, 0, 1024);
+    if (quick && vm["replications"].defaulted()) replications = 2;
+
+    const std::filesystem::path dir = results;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create results folder '" + results + "': " + ec.message());
+    // A summary from an earlier run must not survive next to new data.
+    std::filesystem::remove(dir / "summary.json", ec);
+
+    const auto start = std::chrono::steady_clock::now();
+    rli::InterruptGuard interrupt;
+    nlohmann::json configurations = nlohmann::json::array();
+    std::vector<rli::ExperimentConfig> plan;
+    for (const Entry& e : kEntries) {
+      if (!only.empty() && e.id().find(only) == std::string::npos) continue;
+      std::vector<std::string> overrides{"--replications", std::to_string(replications), "--seed",
+                                         std::to_string(seed), "--threads", std::to_string(threads)};
+      if (e.skewing != nullptr) overrides.insert(overrides.end(), {"--skewing", e.skewing});
+      if (quick) overrides.insert(overrides.end(), {"--trials", "10", "--report_trial", "10"});
+      rli::ExperimentConfig c = rli::config_from_file(rli::config_dir() + "/" + e.config(), overrides);
+      if (c.approximator == "lqr") c.trials = 1;
+      if (c.id() != e.id()) throw std::runtime_error(e.config() + " configures " + c.id() + ", expected " + e.id());
+      plan.push_back(std::move(c));
+    }
+    if (plan.empty()) throw rli::cli::UsageError("--only " + only + " matches no configuration");
+
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      const auto& c = plan[k];
+      rli::ProgressLine progress("[" + std::to_string(k + 1) + "/" + std::to_string(plan.size()) + "] " + c.id());
+      rli::RunOptions run_options;
+      run_options.progress = [&](const rli::Progress& p) { progress(p); };
+      run_options.stop = &interrupt.flag();
+      rli::RunResult run = rli::run_experiment(c, run_options);
+      progress.finish();
+      if (run.interrupted) {
+        std::fprintf(stderr, "reproduce: interrupted; summary.json not written\n");
+        return 130;
+      }
+      const std::string csv = file_name(c.id()) + ".csv";
+      rli::write_trials_csv(dir / csv, c, run);
+      configurations.push_back(rli::summary_entry(c, run, csv));
+      const auto& last = configurations.back();
+      std::printf("%-40s trial %3d: cost %10.4f (se %.4f)  steps %6.1f  all in bounds from %s%s\n", c.id().c_str(),
+                  last["report_trial"].get<int>(), last["cost"]["mean"].get<double>(), last["cost"]["se"].get<double>(),
+                  last["steps"]["mean"].get<double>(),
+                  last["first_all_in_bounds_trial"].is_null()
+                      ? "never"
+                      : std::to_string(last["first_all_in_bounds_trial"].get<int>()).c_str(),
+                  last["diverged_replications"].get<int>() > 0 ? "  DIVERGED replications" : "");
+      std::fflush(stdout);
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rli::write_json(dir / "summary.json", rli::summary_document(replications, seed, wall, configurations));
+    rli::report::ReportOptions report_options;
+    report_options.render_figures = !no_figures;
+    rli::report::write_report(dir, report_options);
+    std::printf("reproduce: %zu configurations, %d replications each, in %.2f s; report: %s\n", plan.size(),
+                replications, wall, (dir / "REPORT.md").c_str());
+    return 0;
+  });
+}
