@@ -257,6 +257,30 @@ BOOST_AUTO_TEST_CASE(report_without_pendulum_has_no_pendulum_figures) {
   BOOST_TEST(contains(md, "| pendulum, case-based, uniform | 102.7438 (9.1446) | (not run) |"));
 }
 
+BOOST_AUTO_TEST_CASE(report_single_replication_has_no_tests) {
+  // One replication: the runner writes sd and se as null; the report must
+  // still be written, with the t tests marked as not evaluated.
+  TempDir tmp;
+  write_csv(tmp.path / "a.csv", 1, 2, [](int, int t) { return Row{200, 4.0 - t, 1}; });
+  write_csv(tmp.path / "b.csv", 1, 2, [](int, int t) { return Row{200, 3.0 - t, 1}; });
+  std::ofstream(tmp.path / "summary.json") << R"({"replications": 1, "seed": 1, "wall_seconds": 0.5,
+  "configurations": [
+   {"id": "double_integrator/cmac/uniform", "environment": "double_integrator", "approximator": "cmac",
+    "skewing": "uniform", "replications": 1, "trials": 2, "report_trial": 2, "max_steps": 200,
+    "cost": {"mean": 2, "sd": null, "se": null, "n": 1}, "steps": {"mean": 200, "sd": null, "se": null, "n": 1},
+    "first_all_in_bounds_trial": 1, "paper": null, "wall_seconds": 0.1, "trials_csv": "a.csv"},
+   {"id": "double_integrator/cmac/nonuniform", "environment": "double_integrator", "approximator": "cmac",
+    "skewing": "nonuniform", "replications": 1, "trials": 2, "report_trial": 2, "max_steps": 200,
+    "cost": {"mean": 1, "sd": null, "se": null, "n": 1}, "steps": {"mean": 200, "sd": null, "se": null, "n": 1},
+    "first_all_in_bounds_trial": 1, "paper": null, "wall_seconds": 0.1, "trials_csv": "b.csv"}
+  ]})";
+  write_report(tmp.path, options_with_figures(gnuplot_available("gnuplot")));
+  const std::string md = read(tmp.path / "REPORT.md");
+  BOOST_TEST(contains(md, "| double integrator, CMAC, uniform | 3.5100 (0.1485) | 2.0000 (nan) | nan |"));
+  BOOST_TEST(contains(md, "(no sd: fewer than 2 replications)"));
+  BOOST_TEST(contains(md, "no sd (fewer than 2 replications) | not evaluated |"));
+}
+
 BOOST_AUTO_TEST_CASE(report_input_errors) {
   TempDir tmp;
   expect_error(tmp.path / "does_not_exist", "results folder not found");

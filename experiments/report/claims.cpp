@@ -39,9 +39,7 @@ ClaimCheck not_evaluated(const std::string& missing) {
 Verdict verdict_of(bool confirmed) { return confirmed ? Verdict::kConfirmed : Verdict::kNotConfirmed; }
 
 MeanSd cost_sample(const CurveAnalysis& a) {
-  return MeanSd{.mean = a.result->cost.mean,
-                .sd = a.result->cost.sd,
-                .n = static_cast<std::size_t>(a.result->replications)};
+  return MeanSd{.mean = a.result->cost.mean, .sd = a.result->cost.sd, .n = a.result->cost_sample_size()};
 }
 
 ClaimCheck check_trial_value(const PaperClaim& claim, const CurveAnalysis& a, Trial ours,
@@ -72,7 +70,9 @@ ClaimCheck check_variance(const CurveAnalysis& subject, const CurveAnalysis& oth
                           const ClaimRules& rules) {
   const MeanSd a = cost_sample(subject);
   const MeanSd b = cost_sample(other);
-  if (a.n < 2 || b.n < 2) return {.ours = "fewer than 2 replications", .verdict = Verdict::kNotEvaluated};
+  if (a.n < 2 || b.n < 2 || !std::isfinite(a.sd) || !std::isfinite(b.sd)) {
+    return {.ours = "no sd (fewer than 2 replications)", .verdict = Verdict::kNotEvaluated};
+  }
   const VarianceRatioResult f = variance_ratio_test(a, b);
   const bool significant = f.p_value < rules.significance_level;
   const bool confirmed = expect_smaller ? (significant && a.sd < b.sd) : !significant;

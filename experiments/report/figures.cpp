@@ -22,7 +22,8 @@ constexpr std::array<const char*, 3> kApproximators{"cmac", "instance_based", "c
 constexpr std::array<const char*, 2> kSkewings{"uniform", "nonuniform"};
 constexpr int kPanelWidthPx = 520;
 constexpr int kPanelHeightPx = 300;
-constexpr double kTitleFraction = 0.06;  // canvas height kept for the multiplot title
+constexpr int kTitleHeightPx = 60;       // canvas kept for the two-line multiplot title
+constexpr int kMinWidthPx = 640;         // so that the title fits a single column
 constexpr double kLogRatio = 10.0;       // log y when max/min of the means exceeds this
 
 struct FigureSpec {
@@ -100,7 +101,7 @@ struct Panel {
 
 // The plotting commands (without terminal and output), shared by PNG and SVG.
 std::string figure_body(const FigureSpec& spec, const std::vector<Panel>& panels, int rows, int columns,
-                        std::optional<double> lqr_cost) {
+                        double title_fraction, std::optional<double> lqr_cost) {
   std::ostringstream body;
   body.precision(10);
   int replications = 0;
@@ -124,7 +125,7 @@ std::string figure_body(const FigureSpec& spec, const std::vector<Panel>& panels
   const bool reference = spec.cost && lqr_cost && std::string(spec.environment) == "double_integrator";
 
   body << "set multiplot title \"Figure " << spec.paper_figure << " (ours): " << spec.what << ", "
-       << configuration_label(spec.environment) << "; mean +-1 standard error over " << replications
+       << configuration_label(spec.environment) << "\\nmean +-1 standard error over " << replications
        << " replications\"\n";
   body << "set xlabel 'trial'\nset ylabel '" << (spec.cost ? "cumulative cost" : "steps") << "'\n";
   body << "set xrange [0:" << trials + 1 << "]\n";
@@ -137,7 +138,7 @@ std::string figure_body(const FigureSpec& spec, const std::vector<Panel>& panels
   body << (reference ? "set key top right\n" : "unset key\n");
   if (reference) body << "lqr = " << *lqr_cost << "\n";
   const double width = 1.0 / columns;
-  const double height = (1.0 - kTitleFraction) / rows;
+  const double height = (1.0 - title_fraction) / rows;
   for (const Panel& p : panels) {
     body << "set origin " << p.column * width << "," << (rows - 1 - p.row) * height << "\n"
          << "set size " << width << "," << height << "\n"
@@ -178,7 +179,8 @@ std::vector<FigureFile> write_figures(const fs::path& results_dir, const Analysi
     std::vector<const char*> columns;
     for (const char* approximator : kApproximators) {
       for (const char* skewing : kSkewings) {
-        if (!analyses.contains(id_of(spec.environment, approximator, skewing))) continue;
+        const auto it = analyses.find(id_of(spec.environment, approximator, skewing));
+        if (it == analyses.end() || it->second.curve.empty()) continue;  // nothing to plot
         if (std::find(rows.begin(), rows.end(), approximator) == rows.end()) rows.push_back(approximator);
         if (std::find(columns.begin(), columns.end(), skewing) == columns.end()) columns.push_back(skewing);
       }
@@ -191,14 +193,15 @@ std::vector<FigureFile> write_figures(const fs::path& results_dir, const Analysi
     for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
       for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
         const auto it = analyses.find(id_of(spec.environment, rows[r], columns[c]));
-        if (it != analyses.end()) panels.push_back(Panel{&it->second, r, c});
+        if (it != analyses.end() && !it->second.curve.empty()) panels.push_back(Panel{&it->second, r, c});
       }
     }
     const int n_rows = static_cast<int>(rows.size());
     const int n_columns = static_cast<int>(columns.size());
-    const std::string body = figure_body(spec, panels, n_rows, n_columns, lqr_cost);
-    const int width = kPanelWidthPx * n_columns;
-    const int height = static_cast<int>(kPanelHeightPx * n_rows / (1.0 - kTitleFraction));
+    const int width = std::max(kMinWidthPx, kPanelWidthPx * n_columns);
+    const int height = kPanelHeightPx * n_rows + kTitleHeightPx;
+    const double title_fraction = static_cast<double>(kTitleHeightPx) / height;
+    const std::string body = figure_body(spec, panels, n_rows, n_columns, title_fraction, lqr_cost);
     const std::string name = spec.name;
     const fs::path script = results_dir / (name + ".gp");
     {

@@ -45,6 +45,15 @@ std::string p_text(double p) {
   return buffer;
 }
 
+// "[low, high]". (Appending rather than `"[" + std::string` avoids a GCC 12
+// -Wrestrict false positive at -O3.)
+std::string interval(const std::string& low, const std::string& high) {
+  std::string text;
+  text.reserve(low.size() + high.size() + 4);
+  text.append("[").append(low).append(", ").append(high).append("]");
+  return text;
+}
+
 // Rounds to three decimals the way the paper prints t0 and P.
 long thousandths(double x) { return std::lround(x * 1000.0); }
 
@@ -56,6 +65,11 @@ std::string conclusion(const WelchResult& r, double alpha) {
 std::string conclusion_from_printed(double t0, double p, double alpha) {
   return conclusion(WelchResult{.t0 = t0, .nu = 0.0, .p_value = p}, alpha);
 }
+
+// Relative gap between summary.json's and the CSV's mean cost that counts as a
+// mismatch (the CSV may print costs with only 6 significant digits, and the
+// summary leaves diverged replications out).
+constexpr double kMeanMismatch = 1e-4;
 
 struct Context {
   const RunResults& run;
@@ -79,10 +93,14 @@ void collect_warnings(Context& ctx) {
     const TrialPoint* p = a.at_report_trial();
     if (p == nullptr) {
       ctx.warnings.push_back(c.id + ": the CSV has no rows for report trial " + std::to_string(c.report_trial));
-    } else if (std::abs(p->cost.mean - c.cost.mean) > 1e-6 * std::max(1.0, std::abs(c.cost.mean))) {
+    } else if (std::abs(p->cost.mean - c.cost.mean) > kMeanMismatch * std::max(1.0, std::abs(c.cost.mean))) {
       ctx.warnings.push_back(c.id + ": mean cost at trial " + std::to_string(c.report_trial) + " is " +
                              fixed(c.cost.mean, 6) + " in summary.json but " + fixed(p->cost.mean, 6) +
                              " in the CSV");
+    }
+    if (c.cost_sample_size() != static_cast<std::size_t>(c.replications)) {
+      ctx.warnings.push_back(c.id + ": report-trial statistics use " + std::to_string(c.cost_sample_size()) +
+                             " of " + std::to_string(c.replications) + " replications");
     }
     if (c.diverged_replications && *c.diverged_replications > 0) {
       ctx.warnings.push_back(c.id + ": " + std::to_string(*c.diverged_replications) + " diverged replications");
@@ -211,8 +229,8 @@ void write_paper_tests(std::ostream& out) {
     out << table_row({std::to_string(index), std::string(test.section), std::string(test.description),
                       approximator_label(test.first_id), approximator_label(test.second_id),
                       fixed(test.t0, 3), fixed(test.p_value, 3), fixed(r.t0, 4), fixed(r.nu, 2),
-                      p_text(r.p_value), "[" + fixed(range.t0_min, 4) + ", " + fixed(range.t0_max, 4) + "]",
-                      "[" + p_text(range.p_min) + ", " + p_text(range.p_max) + "]", reproduced});
+                      p_text(r.p_value), interval(fixed(range.t0_min, 4), fixed(range.t0_max, 4)),
+                      interval(p_text(range.p_min), p_text(range.p_max)), reproduced});
     if (!test.note.empty()) notes.push_back("Test " + std::to_string(index) + ": " + std::string(test.note) + ".");
   }
   out << "\n";
@@ -235,14 +253,17 @@ void write_our_tests(std::ostream& out, const Context& ctx) {
     const ConfigurationResult* b = ctx.run.find(std::string(test.second_id));
     const std::string paper_text = fixed(test.t0, 3) + " (" + fixed(test.p_value, 3) + ")";
     const std::string paper_conclusion = conclusion_from_printed(test.t0, test.p_value, alpha);
-    if (a == nullptr || b == nullptr || a->replications < 2 || b->replications < 2) {
-      const std::string why = (a == nullptr || b == nullptr) ? "(not run)" : "(fewer than 2 replications)";
+    const auto testable = [](const ConfigurationResult* c) {
+      return c != nullptr && c->cost_sample_size() >= 2 && std::isfinite(c->cost.sd) && c->cost.sd >= 0.0;
+    };
+    if (!testable(a) || !testable(b)) {
+      const std::string why = (a == nullptr || b == nullptr) ? "(not run)" : "(no sd: fewer than 2 replications)";
       out << table_row({std::to_string(index), std::string(test.description), a ? "" : why, b ? "" : why, "", "",
                         "", paper_text, paper_conclusion, why, "not evaluated"});
       continue;
     }
-    const MeanSd x{.mean = a->cost.mean, .sd = a->cost.sd, .n = static_cast<std::size_t>(a->replications)};
-    const MeanSd y{.mean = b->cost.mean, .sd = b->cost.sd, .n = static_cast<std::size_t>(b->replications)};
+    const MeanSd x{.mean = a->cost.mean, .sd = a->cost.sd, .n = a->cost_sample_size()};
+    const MeanSd y{.mean = b->cost.mean, .sd = b->cost.sd, .n = b->cost_sample_size()};
     const WelchResult r = welch_test(x, y);
     const std::string ours_conclusion = conclusion(r, alpha);
     const auto describe = [](const MeanSd& s) {

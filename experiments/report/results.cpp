@@ -1,6 +1,8 @@
 #include "report/results.h"
 
+#include <algorithm>
 #include <charconv>
+#include <limits>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -54,9 +56,11 @@ StatBlock read_stat_block(const json& object, const char* key, const std::string
   const auto it = object.find(key);
   if (it == object.end() || !it->is_object()) fail(where + ": missing object \"" + key + "\"");
   const std::string inner = where + "." + key;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   return StatBlock{.mean = required<double>(*it, "mean", inner),
-                   .sd = required<double>(*it, "sd", inner),
-                   .se = required<double>(*it, "se", inner)};
+                   .sd = optional_key<double>(*it, "sd", inner).value_or(kNaN),
+                   .se = optional_key<double>(*it, "se", inner).value_or(kNaN),
+                   .n = optional_key<std::size_t>(*it, "n", inner)};
 }
 
 template <typename T>
@@ -99,6 +103,10 @@ ConfigurationResult read_configuration(const json& c, std::size_t index, const f
 }
 
 }  // namespace
+
+std::size_t ConfigurationResult::cost_sample_size() const {
+  return cost.n.value_or(static_cast<std::size_t>(std::max(replications, 0)));
+}
 
 const ConfigurationResult* RunResults::find(const std::string& id) const {
   for (const ConfigurationResult& c : configurations) {

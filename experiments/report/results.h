@@ -22,10 +22,14 @@
 namespace rli::report {
 
 // Mean, plain standard deviation and standard error as written by the runner.
+// sd and se are NaN when the JSON has null (a single replication); n is the
+// number of replications behind the statistics when the runner records it
+// (diverged replications are left out of it).
 struct StatBlock {
   double mean = 0.0;
   double sd = 0.0;
   double se = 0.0;
+  std::optional<std::size_t> n;
 };
 
 struct TrialRow {
@@ -53,6 +57,10 @@ struct ConfigurationResult {
   std::optional<int> diverged_replications;
   std::filesystem::path trials_csv;  // resolved against the results folder
   std::vector<TrialRow> rows;        // the CSV's contents
+
+  // Replications behind the report-trial cost statistics: cost.n if
+  // recorded, else `replications`.
+  std::size_t cost_sample_size() const;
 };
 
 struct RunResults {
