@@ -189,6 +189,8 @@ BOOST_AUTO_TEST_CASE(report_tables_from_fixture) {
   BOOST_TEST(contains(md, "| pendulum, case-based, uniform | 102.7438 (9.1446) | 100.0000 (2.8868) | 5.0000 | 200 | "
                           "200.00 (0.00) | 0.00 | 0.29 |"));
   BOOST_TEST(contains(md, "| pendulum, instance-based, uniform | N/A | (not run) |"));
+  BOOST_TEST(contains(md, "**Note:** our values are at trial 20, the paper's at trial 50"));
+  BOOST_TEST(contains(md, "**Note:** our values are at trial 20, the paper's at trial 100"));
 
   // The paper's tests recomputed from its tables: seven exact to three
   // decimals, two within the rounding of the table's inputs.

@@ -153,7 +153,7 @@ void write_metadata(std::ostream& out, const Context& ctx) {
 }
 
 void write_results_table(std::ostream& out, const Context& ctx, const char* title, const char* environment,
-                         std::span<const PaperTableRow> paper_rows) {
+                         int paper_trial, std::span<const PaperTableRow> paper_rows) {
   out << "## " << title << "\n\n"
       << table_row({"configuration", "paper cost mean (se)", "ours cost mean (se)", "ours cost sd",
                     "paper steps mean", "ours steps mean (se)", "ours steps sd",
@@ -188,6 +188,20 @@ void write_results_table(std::ostream& out, const Context& ctx, const char* titl
     row_for(c.id, std::nullopt, /*in_paper=*/false);
   }
   out << "\n";
+  // Say so when our learners were summarised at another trial than the paper's.
+  std::vector<int> other_trials;
+  for (const ConfigurationResult& c : ctx.run.configurations) {
+    if (c.environment != environment || c.approximator == "lqr" || c.report_trial == paper_trial) continue;
+    if (std::find(other_trials.begin(), other_trials.end(), c.report_trial) == other_trials.end()) {
+      other_trials.push_back(c.report_trial);
+    }
+  }
+  if (!other_trials.empty()) {
+    std::string trials;
+    for (const int t : other_trials) trials += (trials.empty() ? "" : ", ") + std::to_string(t);
+    out << "**Note:** our values are at trial " << trials << ", the paper's at trial " << paper_trial
+        << ", so the two are not directly comparable.\n\n";
+  }
 }
 
 void write_se_note(std::ostream& out) {
@@ -368,8 +382,10 @@ void write_report(const fs::path& results_dir, const ReportOptions& options) {
   std::ostringstream out;
   write_metadata(out, ctx);
   write_se_note(out);
-  write_results_table(out, ctx, "Table 6: double integrator at trial 50", "double_integrator", paper_table6());
-  write_results_table(out, ctx, "Table 7: pendulum swing-up at trial 100", "pendulum", paper_table7());
+  write_results_table(out, ctx, "Table 6: double integrator at trial 50", "double_integrator",
+                      kPaperReportTrialDoubleIntegrator, paper_table6());
+  write_results_table(out, ctx, "Table 7: pendulum swing-up at trial 100", "pendulum", kPaperReportTrialPendulum,
+                      paper_table7());
   out << "## Hypothesis tests of section 6 (footnote 12)\n\n"
       << "t0 = (X1 - X2) / sqrt(S1^2/n1 + S2^2/n2), nu = (S1^2/n1 + S2^2/n2)^2 / ((S1^2/n1)^2/(n1+1) + "
          "(S2^2/n2)^2/(n2+1)) - 2, two-sided P from Student's t with nu degrees of freedom. Each pair is "
