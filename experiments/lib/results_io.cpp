@@ -18,7 +18,10 @@ void write_trials_csv(const std::filesystem::path& path, const ExperimentConfig&
   OutputFile file(path);
   auto& out = file.stream();
   out << "# configuration " << c.id() << "\n";
-  for (const auto& [key, value] : c.effective) out << "# " << key << " = " << value << "\n";
+  // threads and output do not change the results, so the file does not record them
+  // (the same seed gives the same bytes whatever the thread count).
+  for (const auto& [key, value] : c.effective)
+    if (key != "threads" && key != "output" && key != "config") out << "# " << key << " = " << value << "\n";
   out << "replication,trial,steps,cost,cases,in_bounds\n";
   for (std::size_t r = 0; r < run.replications.size(); ++r) {
     const auto& rep = run.replications[r];
