@@ -28,7 +28,7 @@ run: all
 	$(BUILD)/experiments/reproduce --results $(RESULTS)
 
 bench: all
-	$(BUILD)/experiments/bench --output $(RESULTS)/bench.json
+	$(BUILD)/experiments/bench/bench --output $(RESULTS)/bench.json
 
 check-sanitize: deps
 	@test -f build-sanitize/CMakeCache.txt || cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRLI_SANITIZE=ON

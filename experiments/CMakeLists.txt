@@ -33,3 +33,7 @@ foreach(main double_integrator_cmac pendulum_cmac reproduce)
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE experiments_lib)
 endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
