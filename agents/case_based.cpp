@@ -1,0 +1,333 @@
+#include "agents/case_based.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace rli {
+
+namespace {
+
+constexpr std::size_t kInitialReserve = 4096;  // cases reserved up front
+constexpr std::size_t kMaxCasesLimit = 100000000;
+constexpr int kMaxActions = 1000;
+
+[[noreturn]] void bad(const std::string& name, const std::string& value, const std::string& accepted) {
+  throw std::invalid_argument("case." + name + " = " + value + " is out of range; accepted: " + accepted);
+}
+
+}  // namespace
+
+ActionTrace parse_action_trace(const std::string& s, const std::string& option) {
+  if (s == "printed") return ActionTrace::printed;
+  if (s == "gradient") return ActionTrace::gradient;
+  memory_detail::bad_choice(option, s, "printed (eq. 23 as printed), gradient (the derivative of eqs. 18-19)");
+}
+std::string to_string(ActionTrace a) { return a == ActionTrace::printed ? "printed" : "gradient"; }
+
+ActionSpacing parse_action_spacing(const std::string& s, const std::string& option) {
+  if (s == "skewed") return ActionSpacing::skewed;
+  if (s == "raw") return ActionSpacing::raw;
+  memory_detail::bad_choice(option, s, "skewed, raw");
+}
+std::string to_string(ActionSpacing a) { return a == ActionSpacing::skewed ? "skewed" : "raw"; }
+
+void CaseBasedParameters::validate() const {
+  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", std::to_string(tau_d), "tau_d > 0");
+  if (!(tau_kx > 0.0) || !std::isfinite(tau_kx)) bad("tau_kx", std::to_string(tau_kx), "tau_kx > 0");
+  if (!(tau_ku > 0.0) || !std::isfinite(tau_ku)) bad("tau_ku", std::to_string(tau_ku), "tau_ku > 0");
+  if (!(rho >= 0.0 && rho <= 1.0)) bad("rho", std::to_string(rho), "[0, 1]");
+  if (actions < 1 || actions > kMaxActions) bad("actions", std::to_string(actions), "1 to " + std::to_string(kMaxActions));
+  for (double m : metric)
+    if (!std::isfinite(m)) bad("metric", std::to_string(m), "finite numbers");
+  const std::size_t limit = std::min<std::size_t>(kMaxCasesLimit, 0xFFFFFFFEu / static_cast<std::size_t>(actions + 1));
+  if (max_cases < 1 || max_cases > limit) bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(limit));
+  if (search == NeighbourSearch::joint_grid)
+    bad("search", to_string(search), "grid, brute (joint_grid is for the instance-based approximator)");
+}
+
+CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
+                     std::vector<double> candidates, SkewingFunction action_skewing)
+    : parameters_(std::move(parameters)), ranges_(std::move(ranges)), state_size_(state_size) {
+  parameters_.validate();
+  if (state_size_ < 1 || ranges_.size() != state_size_ + 1)
+    throw std::invalid_argument("case-based: the point must be the state variables and exactly one action variable");
+  if (state_size_ > NeighbourGrid::kMaxDimensions)
+    throw std::invalid_argument("case-based: at most " + std::to_string(NeighbourGrid::kMaxDimensions) +
+                                " state variables");
+  if (candidates.empty()) throw std::invalid_argument("case-based: no candidate actions");
+  candidates_ = std::move(candidates);
+  actions_ = static_cast<std::size_t>(parameters_.actions);
+  stride_ = actions_ + 1;
+  const std::size_t S = state_size_;
+
+  metric_ = parameters_.metric;
+  if (!metric_.empty()) {
+    if (metric_.size() != S * S) {
+      std::ostringstream m;
+      m << "case.metric has " << metric_.size() << " entries; accepted: " << S * S << " (a " << S << "x" << S
+        << " matrix, row-major) or none (identity)";
+      throw std::invalid_argument(m.str());
+    }
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> M(
+        metric_.data(), static_cast<Eigen::Index>(S), static_cast<Eigen::Index>(S));
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
+    const auto sv = svd.singularValues();
+    sigma_min_ = sv.minCoeff();
+    if (!(sigma_min_ > 1e-12 * sv.maxCoeff()))
+      throw std::invalid_argument("case.metric must be a non-singular matrix (its distance would not be a metric)");
+  }
+
+  space_ = SearchCoordinates(ranges_, S + 1, parameters_.scaling, parameters_.wrap_periodic);
+  kernel_x_ = GaussianKernel(parameters_.kernel, parameters_.tau_kx);
+  kernel_u_ = GaussianKernel(parameters_.kernel, parameters_.tau_ku);
+  radius_k2_ = squared_radius(parameters_.threshold, parameters_.tau_kx);
+  radius_d2_ = squared_radius(parameters_.threshold, parameters_.tau_d);
+  // d^x <= r implies |dz| <= r / sigma_min(M): the grid's radius.
+  if (parameters_.search == NeighbourSearch::grid)
+    grid_.emplace(std::sqrt(std::max(radius_k2_, radius_d2_)) / sigma_min_, space_.grid_axes(S));
+
+  // The case actions u_j (approximator coordinates), then in search coordinates.
+  const VariableRange& a = ranges_[S];
+  if (parameters_.action_spacing == ActionSpacing::skewed) {
+    action_positions_ = candidate_actions(parameters_.actions, a.lo, a.hi, parameters_.action_placement);
+  } else {
+    const double lo = action_skewing.inverse(a.lo), hi = action_skewing.inverse(a.hi);
+    action_positions_ = candidate_actions(parameters_.actions, lo, hi, parameters_.action_placement);
+    for (double& u : action_positions_) u = action_skewing(u);
+  }
+  z_.assign(S + 1, 0.0);
+  std::vector<double> point(S + 1);
+  for (std::size_t k = 0; k < S; ++k) point[k] = ranges_[k].lo;
+  auto to_search = [&](double u) {
+    point[S] = u;
+    space_.map(point.data(), z_.data());
+    return z_[S];
+  };
+  for (double u : action_positions_) action_search_.push_back(to_search(u));
+  b_.assign(actions_, 0.0);
+  wu_.assign(actions_, 0.0);
+  scratch_.assign(actions_, 0.0);
+  candidate_weights_.resize(candidates_.size() * actions_);
+  for (std::size_t c = 0; c < candidates_.size(); ++c)
+    action_weights(to_search(candidates_[c]), &candidate_weights_[c * actions_]);
+
+  const std::size_t reserve = std::min(parameters_.max_cases, kInitialReserve);
+  coords_.reserve(reserve * S);
+  values_.reserve(reserve * stride_);
+  if (grid_) grid_->reserve(reserve);
+  near_ids_.reserve(256);
+  near_d2_.reserve(256);
+  weights_.reserve(256);
+}
+
+template <class F>
+void CaseBased::for_each_candidate_case(const double* z, F&& f) const {
+  if (grid_) {
+    grid_->for_each_candidate(z, f);
+  } else {
+    const auto n = static_cast<std::uint32_t>(num_cases_);
+    for (std::uint32_t i = 0; i < n; ++i) f(i);
+  }
+}
+
+double CaseBased::state_distance2(const double* c, const double* z) const {
+  const std::size_t S = state_size_;
+  double dz[NeighbourGrid::kMaxDimensions];
+  for (std::size_t k = 0; k < S; ++k) dz[k] = space_.difference(k, c[k], z[k]);
+  double d2 = 0.0;
+  if (metric_.empty()) {
+    for (std::size_t k = 0; k < S; ++k) d2 += dz[k] * dz[k];
+    return d2;
+  }
+  for (std::size_t r = 0; r < S; ++r) {  // |M dz|^2 = dz^T M^T M dz (Table 3)
+    double y = 0.0;
+    for (std::size_t k = 0; k < S; ++k) y += metric_[r * S + k] * dz[k];
+    d2 += y * y;
+  }
+  return d2;
+}
+
+void CaseBased::action_weights(double u, double* w) const {
+  // K^u(d) / sum K^u (eq. 18), with the smallest d^2 factored out so that
+  // far actions cannot underflow the sum to zero.
+  const std::size_t S = state_size_;
+  double min_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < actions_; ++j) {
+    const double d = space_.difference(S, action_search_[j], u);
+    w[j] = d * d;
+    min_d2 = std::min(min_d2, w[j]);
+  }
+  double sum = 0.0;
+  for (std::size_t j = 0; j < actions_; ++j) {
+    w[j] = kernel_u_(w[j] - min_d2);
+    sum += w[j];
+  }
+  for (std::size_t j = 0; j < actions_; ++j) w[j] /= sum;
+}
+
+bool CaseBased::blend_neighbours(const double* z, double& a, double* b) const {
+  double sum_w = 0.0, sum_a = 0.0;
+  std::fill_n(b, actions_, 0.0);
+  for_each_candidate_case(z, [&](std::uint32_t i) {
+    const double d2 = state_distance2(&coords_[i * state_size_], z);
+    if (d2 <= radius_k2_) {  // eq. 17
+      const double w = kernel_x_(d2);
+      const double* v = &values_[i * stride_];
+      sum_w += w;
+      sum_a += w * v[0];
+      for (std::size_t j = 0; j < actions_; ++j) b[j] += w * v[1 + j];
+    }
+  });
+  if (!(sum_w > 0.0)) return false;
+  a = sum_a / sum_w;
+  for (std::size_t j = 0; j < actions_; ++j) b[j] /= sum_w;
+  return true;
+}
+
+// Eqs. 18-19 summed over the neighbours: (1 - rho) A + rho sum_j w^u_j B_j.
+double CaseBased::combine(double a, const double* b, const double* w) const {
+  double s = 0.0;
+  for (std::size_t j = 0; j < actions_; ++j) s += w[j] * b[j];
+  return (1.0 - parameters_.rho) * a + parameters_.rho * s;
+}
+
+double CaseBased::value(const double* point) const {
+  space_.map(point, z_.data());
+  double a = 0.0;
+  if (!blend_neighbours(z_.data(), a, b_.data())) return 0.0;  // no neighbour
+  action_weights(z_[state_size_], wu_.data());
+  return combine(a, b_.data(), wu_.data());
+}
+
+void CaseBased::evaluate_candidates(const double* state, double* q) const {
+  const std::size_t S = state_size_;
+  std::copy_n(state, S, z_.data());
+  z_[S] = ranges_[S].lo;
+  space_.map(z_.data(), z_.data());
+  double a = 0.0;
+  if (!blend_neighbours(z_.data(), a, b_.data())) {
+    std::fill_n(q, candidates_.size(), 0.0);
+    return;
+  }
+  for (std::size_t c = 0; c < candidates_.size(); ++c)
+    q[c] = combine(a, b_.data(), &candidate_weights_[c * actions_]);
+}
+
+void CaseBased::evaluate_candidates_naive(const double* state, double* q) const {
+  std::vector<double> point(state, state + state_size_);
+  point.push_back(0.0);
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    point[state_size_] = candidates_[c];
+    q[c] = value(point.data());
+  }
+}
+
+std::uint32_t CaseBased::append(const double* z, double q, const double* qa) {
+  const auto id = static_cast<std::uint32_t>(num_cases_);
+  coords_.insert(coords_.end(), z, z + state_size_);
+  values_.push_back(q);
+  values_.insert(values_.end(), qa, qa + actions_);
+  ++num_cases_;
+  if (grid_) grid_->insert(z);
+  traces_.resize(values_.size());
+  return id;
+}
+
+std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const double> qa) {
+  if (qa.size() != actions_) throw std::invalid_argument("case-based: add_case needs one value per case action");
+  if (memory_full()) throw std::length_error("case-based: memory is full (case.max_cases)");
+  std::vector<double> point(state, state + state_size_);
+  point.push_back(ranges_[state_size_].lo);
+  std::vector<double> z(state_size_ + 1);
+  space_.map(point.data(), z.data());
+  return append(z.data(), q, qa.data());
+}
+
+void CaseBased::neighbours(const double* state, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  std::vector<double> point(state, state + state_size_);
+  point.push_back(ranges_[state_size_].lo);
+  std::vector<double> z(state_size_ + 1);
+  space_.map(point.data(), z.data());
+  for_each_candidate_case(z.data(), [&](std::uint32_t i) {
+    if (state_distance2(&coords_[i * state_size_], z.data()) <= radius_k2_) out.push_back(i);
+  });
+  std::sort(out.begin(), out.end());
+}
+
+void CaseBased::visit(const double* point, double decay, double cutoff) {
+  traces_.decay(decay, cutoff);  // e <- lambda gamma e (eqs. 22, 23, "otherwise")
+  space_.map(point, z_.data());
+  const double* z = z_.data();
+
+  near_ids_.clear();
+  near_d2_.clear();
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for_each_candidate_case(z, [&](std::uint32_t i) {
+    const double d2 = state_distance2(&coords_[i * state_size_], z);
+    nearest2 = std::min(nearest2, d2);
+    if (d2 <= radius_k2_) {
+      near_ids_.push_back(i);
+      near_d2_.push_back(d2);
+    }
+  });
+
+  // Case addition criterion: d^x_min > tau_d (section 3.3.3).
+  if (nearest2 > radius_d2_) {
+    if (memory_full()) {
+      ++cases_refused_;
+    } else {
+      double q0 = 0.0;
+      std::fill(scratch_.begin(), scratch_.end(), 0.0);
+      if (parameters_.initial_value == NewCaseValue::estimate && !near_ids_.empty()) {
+        // Q_i = A and Q_ij = B_j: the new case alone reproduces the current
+        // estimate (eqs. 18-19) at its state, for every action.
+        double sum_w = 0.0;
+        for (std::size_t n = 0; n < near_ids_.size(); ++n) {
+          const double w = kernel_x_(near_d2_[n]);
+          const double* v = &values_[near_ids_[n] * stride_];
+          sum_w += w;
+          q0 += w * v[0];
+          for (std::size_t j = 0; j < actions_; ++j) scratch_[j] += w * v[1 + j];
+        }
+        q0 /= sum_w;
+        for (double& s : scratch_) s /= sum_w;
+      }
+      const std::uint32_t id = append(z, q0, scratch_.data());
+      if (parameters_.addition == CaseAddition::before) {
+        near_ids_.push_back(id);
+        near_d2_.push_back(0.0);
+      }
+    }
+  }
+
+  // Replacing traces on NN(x, u).
+  const std::size_t n = near_ids_.size();
+  if (n == 0) return;
+  weights_.resize(n);
+  double sum_w = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    weights_[j] = kernel_x_(near_d2_[j]);
+    sum_w += weights_[j];
+  }
+  action_weights(z_[state_size_], wu_.data());
+  const double rho = parameters_.rho;
+  const bool gradient = parameters_.action_trace == ActionTrace::gradient;
+  auto set = [&](std::uint32_t f, double e) {
+    // A trace below the cut-off is dropped, as decay() does.
+    if (e >= cutoff || traces_.get(f) != 0.0) traces_.replace(f, e);
+  };
+  for (std::size_t m = 0; m < n; ++m) {
+    const double wx = weights_[m] / sum_w;
+    const auto f = static_cast<std::uint32_t>(near_ids_[m] * stride_);
+    set(f, (1.0 - rho) * wx);  // eq. 22
+    for (std::size_t j = 0; j < actions_; ++j)
+      set(f + 1 + static_cast<std::uint32_t>(j), gradient ? wx * rho * wu_[j] : rho * wu_[j]);  // eq. 23
+  }
+}
+
+}  // namespace rli

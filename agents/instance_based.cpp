@@ -1,0 +1,262 @@
+#include "agents/instance_based.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace rli {
+
+namespace {
+
+constexpr std::size_t kInitialReserve = 4096;  // cases reserved up front
+constexpr std::size_t kMaxCasesLimit = 100000000;
+
+[[noreturn]] void bad(const std::string& name, const std::string& value, const std::string& accepted) {
+  throw std::invalid_argument("instance." + name + " = " + value + " is out of range; accepted: " + accepted);
+}
+
+}  // namespace
+
+void InstanceBasedParameters::validate() const {
+  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", std::to_string(tau_d), "tau_d > 0");
+  if (!(tau_k > 0.0) || !std::isfinite(tau_k)) bad("tau_k", std::to_string(tau_k), "tau_k > 0");
+  if (max_cases < 1 || max_cases > kMaxCasesLimit)
+    bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(kMaxCasesLimit));
+}
+
+InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<VariableRange> ranges,
+                             std::size_t state_size, std::vector<double> candidates)
+    : parameters_(parameters), ranges_(std::move(ranges)), state_size_(state_size), dims_(ranges_.size()) {
+  parameters_.validate();
+  if (state_size_ >= dims_) throw std::invalid_argument("instance-based: the point needs at least one action variable");
+  if (dims_ > NeighbourGrid::kMaxDimensions)
+    throw std::invalid_argument("instance-based: at most " + std::to_string(NeighbourGrid::kMaxDimensions) +
+                                " variables");
+  const std::size_t action_size = dims_ - state_size_;
+  if (candidates.empty() || candidates.size() % action_size != 0)
+    throw std::invalid_argument("instance-based: candidate list has the wrong size");
+  num_candidates_ = candidates.size() / action_size;
+  candidates_ = candidates;
+
+  space_ = SearchCoordinates(ranges_, dims_, parameters_.scaling, parameters_.wrap_periodic);
+  kernel_ = GaussianKernel(parameters_.kernel, parameters_.tau_k);
+  radius_k2_ = squared_radius(parameters_.threshold, parameters_.tau_k);
+  radius_d2_ = squared_radius(parameters_.threshold, parameters_.tau_d);
+  const double radius = std::sqrt(std::max(radius_k2_, radius_d2_));
+  if (parameters_.search == NeighbourSearch::grid)
+    grid_.emplace(radius, space_.grid_axes(state_size_));
+  else if (parameters_.search == NeighbourSearch::joint_grid)
+    grid_.emplace(radius, space_.grid_axes(dims_));
+
+  // The candidates' action parts in search coordinates.
+  z_.assign(dims_, 0.0);
+  std::vector<double> point(dims_, 0.0);
+  candidate_actions_.resize(candidates.size());
+  for (std::size_t c = 0; c < num_candidates_; ++c) {
+    std::copy_n(&candidates[c * action_size], action_size, &point[state_size_]);
+    space_.map(point.data(), z_.data());
+    std::copy_n(&z_[state_size_], action_size, &candidate_actions_[c * action_size]);
+  }
+
+  const std::size_t reserve = std::min(parameters_.max_cases, kInitialReserve);
+  coords_.reserve(reserve * dims_);
+  values_.reserve(reserve);
+  if (grid_) grid_->reserve(reserve);
+  near_ids_.reserve(256);
+  near_d2_.reserve(256);
+  weights_.reserve(256);
+}
+
+template <class F>
+void InstanceBased::for_each_candidate_case(const double* z, F&& f) const {
+  if (grid_) {
+    grid_->for_each_candidate(z, f);
+  } else {
+    const auto n = static_cast<std::uint32_t>(values_.size());
+    for (std::uint32_t i = 0; i < n; ++i) f(i);
+  }
+}
+
+double InstanceBased::state_distance2(const double* c, const double* z) const {
+  double d2 = 0.0;
+  for (std::size_t k = 0; k < state_size_; ++k) {
+    const double d = space_.difference(k, c[k], z[k]);
+    d2 += d * d;
+  }
+  return d2;
+}
+
+// The squared Euclidean distance, summed state variables first, then the
+// action variables (the one-step search relies on this order).
+double InstanceBased::full_distance2(const double* c, const double* z, double state_d2) const {
+  double d2 = state_d2;
+  for (std::size_t k = state_size_; k < dims_; ++k) {
+    const double d = space_.difference(k, c[k], z[k]);
+    d2 += d * d;
+  }
+  return d2;
+}
+
+double InstanceBased::value_at(const double* z) const {
+  double sum_w = 0.0, sum_wq = 0.0;
+  for_each_candidate_case(z, [&](std::uint32_t i) {
+    const double* c = &coords_[i * dims_];
+    const double d2 = full_distance2(c, z, state_distance2(c, z));
+    if (d2 <= radius_k2_) {  // eq. 13
+      const double w = kernel_(d2);
+      sum_w += w;
+      sum_wq += w * values_[i];
+    }
+  });
+  return sum_w > 0.0 ? sum_wq / sum_w : 0.0;  // eq. 14; no neighbour: 0
+}
+
+double InstanceBased::value(const double* point) const {
+  space_.map(point, z_.data());
+  return value_at(z_.data());
+}
+
+void InstanceBased::evaluate_candidates(const double* state, double* q) const {
+  const std::size_t A = dims_ - state_size_;
+  if (parameters_.search == NeighbourSearch::joint_grid) {
+    // The grid cells depend on the action: one lookup per candidate.
+    std::copy_n(state, state_size_, z_.data());
+    for (std::size_t k = state_size_; k < dims_; ++k) z_[k] = ranges_[k].lo;
+    space_.map(z_.data(), z_.data());
+    for (std::size_t c = 0; c < num_candidates_; ++c) {
+      std::copy_n(&candidate_actions_[c * A], A, &z_[state_size_]);
+      q[c] = value_at(z_.data());
+    }
+    return;
+  }
+  // The cases whose state lies within tau_k of the state, found once
+  // (grid cells over the state, or one scan), then filtered per candidate
+  // in the same order value() visits them.
+  std::copy_n(state, state_size_, z_.data());
+  for (std::size_t k = state_size_; k < dims_; ++k) z_[k] = ranges_[k].lo;
+  space_.map(z_.data(), z_.data());
+  near_ids_.clear();
+  near_d2_.clear();
+  for_each_candidate_case(z_.data(), [&](std::uint32_t i) {
+    const double ds2 = state_distance2(&coords_[i * dims_], z_.data());
+    if (ds2 <= radius_k2_) {
+      near_ids_.push_back(i);
+      near_d2_.push_back(ds2);
+    }
+  });
+  const std::size_t n = near_ids_.size();
+  for (std::size_t c = 0; c < num_candidates_; ++c) {
+    std::copy_n(&candidate_actions_[c * A], A, &z_[state_size_]);
+    double sum_w = 0.0, sum_wq = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::uint32_t i = near_ids_[j];
+      const double d2 = full_distance2(&coords_[i * dims_], z_.data(), near_d2_[j]);
+      if (d2 <= radius_k2_) {  // eq. 13
+        const double w = kernel_(d2);
+        sum_w += w;
+        sum_wq += w * values_[i];
+      }
+    }
+    q[c] = sum_w > 0.0 ? sum_wq / sum_w : 0.0;  // eq. 14
+  }
+}
+
+void InstanceBased::evaluate_candidates_naive(const double* state, double* q) const {
+  const std::size_t A = dims_ - state_size_;
+  std::vector<double> point(state, state + state_size_);
+  point.resize(dims_);
+  for (std::size_t c = 0; c < num_candidates_; ++c) {
+    std::copy_n(&candidates_[c * A], A, &point[state_size_]);
+    q[c] = value(point.data());
+  }
+}
+
+std::uint32_t InstanceBased::append(const double* z, double q) {
+  const auto id = static_cast<std::uint32_t>(values_.size());
+  coords_.insert(coords_.end(), z, z + dims_);
+  values_.push_back(q);
+  if (grid_) grid_->insert(z);
+  traces_.resize(values_.size());
+  return id;
+}
+
+std::uint32_t InstanceBased::add_case(const double* point, double q) {
+  if (memory_full()) throw std::length_error("instance-based: memory is full (instance.max_cases)");
+  std::vector<double> z(dims_);
+  space_.map(point, z.data());
+  return append(z.data(), q);
+}
+
+void InstanceBased::neighbours(const double* point, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  std::vector<double> z(dims_);
+  space_.map(point, z.data());
+  for_each_candidate_case(z.data(), [&](std::uint32_t i) {
+    const double* c = &coords_[i * dims_];
+    if (full_distance2(c, z.data(), state_distance2(c, z.data())) <= radius_k2_) out.push_back(i);
+  });
+  std::sort(out.begin(), out.end());
+}
+
+void InstanceBased::visit(const double* point, double decay, double cutoff) {
+  traces_.decay(decay, cutoff);  // e <- lambda gamma e (eq. 16, "otherwise")
+  space_.map(point, z_.data());
+  const double* z = z_.data();
+
+  // Neighbours within tau_k, and the nearest case (searched within
+  // max(tau_k, tau_d), enough to decide d_min > tau_d).
+  near_ids_.clear();
+  near_d2_.clear();
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for_each_candidate_case(z, [&](std::uint32_t i) {
+    const double* c = &coords_[i * dims_];
+    const double d2 = full_distance2(c, z, state_distance2(c, z));
+    nearest2 = std::min(nearest2, d2);
+    if (d2 <= radius_k2_) {
+      near_ids_.push_back(i);
+      near_d2_.push_back(d2);
+    }
+  });
+
+  // Case addition criterion: d_min > tau_d (section 3.3.3).
+  if (nearest2 > radius_d2_) {
+    if (memory_full()) {
+      ++cases_refused_;
+    } else {
+      double q0 = 0.0;
+      if (parameters_.initial_value == NewCaseValue::estimate) {  // eq. 14 at the new case's position
+        double sum_w = 0.0, sum_wq = 0.0;
+        for (std::size_t j = 0; j < near_ids_.size(); ++j) {
+          const double w = kernel_(near_d2_[j]);
+          sum_w += w;
+          sum_wq += w * values_[near_ids_[j]];
+        }
+        q0 = sum_w > 0.0 ? sum_wq / sum_w : 0.0;
+      }
+      const std::uint32_t id = append(z, q0);
+      if (parameters_.addition == CaseAddition::before) {
+        near_ids_.push_back(id);
+        near_d2_.push_back(0.0);
+      }
+    }
+  }
+
+  // Replacing traces on NN(point): e_i = K(d_i) / sum_j K(d_j) (eq. 16).
+  const std::size_t n = near_ids_.size();
+  weights_.resize(n);
+  double sum_w = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    weights_[j] = kernel_(near_d2_[j]);
+    sum_w += weights_[j];
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const double e = weights_[j] / sum_w;
+    const std::uint32_t i = near_ids_[j];
+    // A trace below the cut-off is dropped, as decay() does.
+    if (e >= cutoff || traces_.get(i) != 0.0) traces_.replace(i, e);
+  }
+}
+
+}  // namespace rli

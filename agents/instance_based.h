@@ -1,0 +1,129 @@
+#pragma once
+// The instance-based function approximator of section 3.3.3 over the joint
+// state-action space (the agent gives points in skewed coordinates, state
+// variables first, then the action variables).
+//
+// A case is C_i = (x_i, u_i, Q_i, e_i). For a query point q:
+//   NN_q = { C_i : d_i <= tau_k }                                (eq. 13)
+//   Q(q) = sum_{i in NN_q} K(d_i) / sum_{j in NN_q} K(d_j) Q_i   (eq. 14)
+//   K(d) = exp(-d^2 / tau_k^2)   (or exp(-d^2 / tau_k), Table 2)
+//   Q_i += alpha delta e_i, for every case with a trace           (eq. 15)
+//   e_i  = K(d_i) / sum_j K(d_j) on NN of the visited point,
+//          lambda gamma e_i elsewhere (replacing traces)          (eq. 16)
+// d is the Euclidean distance (Table 2), on raw or range-normalised
+// coordinates, periodic variables optionally wrapped (doc/MEMORY_BASED.md).
+// Q with no neighbour is 0, like a CMAC's initial weights.
+//
+// Case addition (doc/MEMORY_BASED.md, "where cases are added"): at visit(),
+// i.e. at the state-action pair the agent commits to, a case is created at
+// the point when the nearest case is farther than tau_d (d_min > tau_d).
+// Queries of the one-step search (evaluate_candidates, value) never add
+// cases. The new case starts at 0 or at the current estimate, and is added
+// before (default) or after the visit's traces are set. Memory is bounded
+// by max_cases; beyond it no case is added and cases_refused() counts the
+// visits that wanted one.
+//
+// Neighbour search: a uniform grid over the state variables (default; one
+// state lookup serves all candidate actions of the one-step search), a grid
+// over the whole point, or a scan of the whole memory. All three give the
+// same neighbours in the same order, hence bit-identical values.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/active_traces.h"
+#include "agents/memory_kernel.h"
+#include "agents/neighbour_grid.h"
+#include "rlinterface/variable_range.h"
+
+namespace rli {
+
+struct InstanceBasedParameters {
+  double tau_d = 0.06;   // density threshold: a case is added when d_min > tau_d (Table 2)
+  double tau_k = 0.06;   // smoothing parameter: neighbours d <= tau_k, kernel width (Table 2)
+  KernelForm kernel = KernelForm::exp_d2_tau2;        // exp(-d^2/tau^2): text; Table 2 prints exp(-d^2/tau)
+  ThresholdMode threshold = ThresholdMode::distance;  // tau_d, tau_k compared with d (or with d^2)
+  DistanceScaling scaling = DistanceScaling::raw;     // distances on raw (skewed) variables, or range-normalised
+  bool wrap_periodic = false;                         // minimum-image differences on periodic variables
+  NewCaseValue initial_value = NewCaseValue::zero;    // a new case's Q: 0 or the current estimate
+  CaseAddition addition = CaseAddition::before;       // new case among the visit's neighbours, or not
+  std::size_t max_cases = 100000;                     // memory bound
+  NeighbourSearch search = NeighbourSearch::grid;     // grid over the state | joint_grid | brute
+  void validate() const;  // throws std::invalid_argument naming the parameter
+};
+
+class InstanceBased {
+ public:
+  // `ranges`: every variable of the point in the coordinates the
+  // approximator sees (after skewing); `candidates`: the action part of
+  // every candidate point of the one-step search, row after row.
+  InstanceBased(InstanceBasedParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
+                std::vector<double> candidates);
+
+  std::size_t num_candidates() const { return num_candidates_; }
+  std::size_t num_cases() const { return values_.size(); }
+  std::size_t point_size() const { return dims_; }
+  std::size_t state_size() const { return state_size_; }
+
+  // Q at a state-action point (eqs. 13-14).
+  double value(const double* point) const;
+  // Q at every candidate action (the state's neighbours are looked up once).
+  void evaluate_candidates(const double* state, double* q) const;
+  // The same by calling value() per candidate (reference for tests).
+  void evaluate_candidates_naive(const double* state, double* q) const;
+
+  void begin_trial() { traces_.clear(); }
+  // e <- decay e (below cutoff dropped); a case at `point` if its nearest
+  // case is farther than tau_d; replacing traces on NN(point) (eq. 16).
+  void visit(const double* point, double decay, double cutoff);
+  // Q_i += step e_i (eq. 15), step = alpha delta.
+  void update(double step) { traces_.add_to(values_, step); }
+
+  // Memory.
+  bool memory_full() const { return values_.size() >= parameters_.max_cases; }
+  std::size_t cases_refused() const { return cases_refused_; }
+  // Adds a case at `point` (approximator coordinates) with value q, whatever
+  // tau_d says; returns its index, or throws std::length_error when full.
+  std::uint32_t add_case(const double* point, double q);
+  // The cases within tau_k of `point`, by index (ascending).
+  void neighbours(const double* point, std::vector<std::uint32_t>& out) const;
+  // Case i's point in search coordinates (scaled, wrapped).
+  const double* case_coordinates(std::size_t i) const { return &coords_[i * dims_]; }
+
+  std::vector<double>& values() { return values_; }
+  const std::vector<double>& values() const { return values_; }
+  const ActiveTraces& traces() const { return traces_; }
+  const InstanceBasedParameters& parameters() const { return parameters_; }
+
+ private:
+  template <class F>
+  void for_each_candidate_case(const double* z, F&& f) const;
+  double state_distance2(const double* c, const double* z) const;
+  double full_distance2(const double* c, const double* z, double state_d2) const;
+  double value_at(const double* z) const;  // z in search coordinates
+  std::uint32_t append(const double* z, double q);
+
+  InstanceBasedParameters parameters_;
+  std::vector<VariableRange> ranges_;
+  std::size_t state_size_, dims_;
+  std::size_t num_candidates_;
+  SearchCoordinates space_;
+  GaussianKernel kernel_;
+  double radius_k2_, radius_d2_;       // squared radii of tau_k and tau_d
+  std::optional<NeighbourGrid> grid_;  // empty for the brute-force search
+  std::vector<double> candidates_;         // candidates' action parts, approximator coordinates
+  std::vector<double> candidate_actions_;  // the same in search coordinates
+  std::vector<double> coords_;             // case points, dims_ per case
+  std::vector<double> values_;             // Q_i
+  ActiveTraces traces_;
+  std::size_t cases_refused_ = 0;
+  // Scratch, reused every call (no allocation in steady state).
+  mutable std::vector<double> z_;
+  mutable std::vector<std::uint32_t> near_ids_;
+  mutable std::vector<double> near_d2_;
+  mutable std::vector<double> weights_;
+};
+
+}  // namespace rli

@@ -1,0 +1,167 @@
+#pragma once
+// Pieces shared by the instance-based and case-based approximators
+// (section 3.3.3): the readings of the paper's kernel and thresholds, the
+// search coordinates (raw or range-normalised, periodic variables wrapped
+// or not) and the enumerations behind their parameters. Each reading is a
+// recorded decision in doc/MEMORY_BASED.md.
+
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "agents/neighbour_grid.h"
+#include "rlinterface/variable_range.h"
+
+namespace rli {
+
+// The Gaussian kernel: exp(-d^2 / tau^2) as in the text and Tables 3, 5
+// (default), or exp(-d^2 / tau) as printed in Table 2.
+enum class KernelForm { exp_d2_tau2, exp_d2_tau };
+// Whether tau_d and tau_k are compared with the distance d (default) or
+// with d^2 ("squared": d^2 <= tau_k, d^2 > tau_d).
+enum class ThresholdMode { distance, squared };
+// Distances on the (skewed) variables as they are, or each divided by its
+// range's half-width (hi - lo) / 2.
+enum class DistanceScaling { raw, range };
+// The value a new case starts with: 0, or the current estimate at its position.
+enum class NewCaseValue { zero, estimate };
+// A case created at visit() is added before the visit's traces are set (it
+// is one of the neighbours whose traces eqs. 16/22/23 replace) or after
+// (it starts with no trace).
+enum class CaseAddition { before, after };
+// How neighbours are found: a uniform grid over the state variables
+// (default), a grid over the whole state-action point (instance-based
+// only), or a scan of the whole memory (the reference).
+enum class NeighbourSearch { grid, joint_grid, brute };
+
+namespace memory_detail {
+
+[[noreturn]] inline void bad_choice(const std::string& option, const std::string& value, const std::string& accepted) {
+  throw std::invalid_argument(option + " = '" + value + "' is not accepted; accepted: " + accepted);
+}
+
+}  // namespace memory_detail
+
+inline KernelForm parse_kernel_form(const std::string& s, const std::string& option = "kernel") {
+  if (s == "exp_d2_tau2") return KernelForm::exp_d2_tau2;
+  if (s == "exp_d2_tau") return KernelForm::exp_d2_tau;
+  memory_detail::bad_choice(option, s, "exp_d2_tau2 (exp(-d^2/tau^2)), exp_d2_tau (exp(-d^2/tau))");
+}
+inline std::string to_string(KernelForm k) { return k == KernelForm::exp_d2_tau2 ? "exp_d2_tau2" : "exp_d2_tau"; }
+
+inline ThresholdMode parse_threshold_mode(const std::string& s, const std::string& option = "threshold") {
+  if (s == "distance") return ThresholdMode::distance;
+  if (s == "squared") return ThresholdMode::squared;
+  memory_detail::bad_choice(option, s, "distance, squared");
+}
+inline std::string to_string(ThresholdMode t) { return t == ThresholdMode::distance ? "distance" : "squared"; }
+
+inline DistanceScaling parse_distance_scaling(const std::string& s, const std::string& option = "scaling") {
+  if (s == "raw") return DistanceScaling::raw;
+  if (s == "range") return DistanceScaling::range;
+  memory_detail::bad_choice(option, s, "raw, range");
+}
+inline std::string to_string(DistanceScaling d) { return d == DistanceScaling::raw ? "raw" : "range"; }
+
+inline NewCaseValue parse_new_case_value(const std::string& s, const std::string& option = "initial_value") {
+  if (s == "zero") return NewCaseValue::zero;
+  if (s == "estimate") return NewCaseValue::estimate;
+  memory_detail::bad_choice(option, s, "zero, estimate");
+}
+inline std::string to_string(NewCaseValue v) { return v == NewCaseValue::zero ? "zero" : "estimate"; }
+
+inline CaseAddition parse_case_addition(const std::string& s, const std::string& option = "add") {
+  if (s == "before") return CaseAddition::before;
+  if (s == "after") return CaseAddition::after;
+  memory_detail::bad_choice(option, s, "before, after");
+}
+inline std::string to_string(CaseAddition a) { return a == CaseAddition::before ? "before" : "after"; }
+
+inline NeighbourSearch parse_neighbour_search(const std::string& s, const std::string& option = "search") {
+  if (s == "grid") return NeighbourSearch::grid;
+  if (s == "joint_grid") return NeighbourSearch::joint_grid;
+  if (s == "brute") return NeighbourSearch::brute;
+  memory_detail::bad_choice(option, s, "grid, joint_grid, brute");
+}
+inline std::string to_string(NeighbourSearch n) {
+  return n == NeighbourSearch::grid ? "grid" : (n == NeighbourSearch::joint_grid ? "joint_grid" : "brute");
+}
+
+// exp(-d^2 * c) with c = 1/tau^2 or 1/tau (the kernel form), and the
+// squared radius a threshold tau means under the threshold mode.
+struct GaussianKernel {
+  double coefficient = 1.0;
+  GaussianKernel() = default;
+  GaussianKernel(KernelForm form, double tau) : coefficient(form == KernelForm::exp_d2_tau2 ? 1.0 / (tau * tau) : 1.0 / tau) {}
+  double operator()(double d2) const { return std::exp(-d2 * coefficient); }
+};
+
+inline double squared_radius(ThresholdMode mode, double tau) { return mode == ThresholdMode::distance ? tau * tau : tau; }
+
+// The coordinates distances are measured in: x_k * scale_k, periodic
+// variables (when wrapped) mapped into [lo_k, lo_k + period_k) and their
+// differences taken by the minimum image.
+class SearchCoordinates {
+ public:
+  SearchCoordinates() = default;
+  SearchCoordinates(const std::vector<VariableRange>& ranges, std::size_t count, DistanceScaling scaling,
+                    bool wrap_periodic) {
+    for (std::size_t k = 0; k < count; ++k) {
+      const VariableRange& r = ranges[k];
+      if (!(r.lo < r.hi)) throw std::invalid_argument("memory-based approximator: range of '" + r.name + "' is empty");
+      const double s = scaling == DistanceScaling::range ? 2.0 / (r.hi - r.lo) : 1.0;
+      scale_.push_back(s);
+      const bool p = wrap_periodic && r.periodic;
+      periodic_.push_back(p ? 1 : 0);
+      lo_.push_back(r.lo * s);
+      period_.push_back((r.hi - r.lo) * s);
+      any_periodic_ = any_periodic_ || p;
+    }
+  }
+
+  std::size_t size() const { return scale_.size(); }
+  bool periodic(std::size_t k) const { return periodic_[k] != 0; }
+  double lo(std::size_t k) const { return lo_[k]; }
+  double period(std::size_t k) const { return period_[k]; }
+
+  // The grid axes of the first `count` coordinates.
+  std::vector<GridAxis> grid_axes(std::size_t count) const {
+    std::vector<GridAxis> axes(count);
+    for (std::size_t k = 0; k < count; ++k)
+      if (periodic(k)) axes[k] = GridAxis{true, lo_[k], period_[k]};
+    return axes;
+  }
+
+  // out[k] = the search coordinate of in[k], k < size().
+  void map(const double* in, double* out) const {
+    for (std::size_t k = 0; k < scale_.size(); ++k) {
+      double z = in[k] * scale_[k];
+      if (any_periodic_ && periodic_[k] != 0) {
+        z = lo_[k] + std::fmod(z - lo_[k], period_[k]);
+        if (z < lo_[k]) z += period_[k];
+        if (z >= lo_[k] + period_[k]) z = lo_[k];
+      }
+      out[k] = z;
+    }
+  }
+
+  // The difference a - b along coordinate k (minimum image if periodic).
+  double difference(std::size_t k, double a, double b) const {
+    double d = a - b;
+    if (any_periodic_ && periodic_[k] != 0) {
+      const double P = period_[k];
+      if (d > 0.5 * P) d -= P;
+      else if (d < -0.5 * P) d += P;
+    }
+    return d;
+  }
+
+ private:
+  std::vector<double> scale_, lo_, period_;
+  std::vector<unsigned char> periodic_;
+  bool any_periodic_ = false;
+};
+
+}  // namespace rli
