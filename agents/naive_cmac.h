@@ -1,0 +1,92 @@
+#pragma once
+// The straightforward CMAC: the baseline the benchmark suite (issue 6,
+// experiments/bench) measures the fast Cmac against, and the reference the
+// equivalence test (test/test_naive_equivalence.cpp) checks it with.
+//
+// Same tilings, same weights, same arithmetic as Cmac, but none of its
+// shortcuts:
+//  - the one-step search evaluates every tiling for every candidate action
+//    (Cmac::value at each candidate point; no action-free partial sum);
+//  - the eligibility traces are a dense array with one entry per weight,
+//    and every entry is decayed every step (e <- factor e, zero below the
+//    cut-off, exactly as ActiveTraces::decay computes it);
+//  - the update sweeps every weight.
+// The results are bit-identical to Cmac's: the update skips zero traces,
+// because w + step * 0.0 would turn a -0.0 weight into +0.0, and each weight
+// is updated independently, so the sweep order does not matter.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "agents/cmac.h"
+
+namespace rli {
+
+class NaiveCmac {
+ public:
+  NaiveCmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
+            std::vector<double> candidates)
+      : cmac_(std::move(parameters), std::move(ranges), state_size, candidates),
+        state_size_(state_size),
+        candidates_(std::move(candidates)),
+        traces_(cmac_.num_weights(), 0.0),
+        tiles_(cmac_.num_tilings()),
+        point_(cmac_.point_size(), 0.0),
+        trace_value_(1.0 / static_cast<double>(cmac_.num_tilings())) {}
+
+  std::size_t num_tilings() const { return cmac_.num_tilings(); }
+  std::size_t num_weights() const { return cmac_.num_weights(); }
+  std::size_t num_candidates() const { return cmac_.num_candidates(); }
+  std::size_t point_size() const { return cmac_.point_size(); }
+  std::size_t num_cases() const { return 0; }
+
+  double value(const double* point) const { return cmac_.value(point); }
+
+  // Every tiling of every candidate point, one candidate after the other.
+  void evaluate_candidates(const double* state, double* q) const {
+    const std::size_t action_size = point_.size() - state_size_;
+    std::copy_n(state, state_size_, point_.begin());
+    for (std::size_t c = 0; c < cmac_.num_candidates(); ++c) {
+      std::copy_n(candidates_.begin() + static_cast<std::ptrdiff_t>(c * action_size), action_size,
+                  point_.begin() + static_cast<std::ptrdiff_t>(state_size_));
+      q[c] = cmac_.value(point_.data());
+    }
+  }
+
+  void begin_trial() { std::fill(traces_.begin(), traces_.end(), 0.0); }
+
+  // Every trace decayed (dense sweep), then replacing traces on F(point).
+  void visit(const double* point, double decay, double cutoff) {
+    for (double& e : traces_) {
+      const double v = e * decay;
+      e = v < cutoff ? 0.0 : v;
+    }
+    cmac_.active_tiles(point, tiles_.data());
+    for (std::uint32_t f : tiles_) traces_[f] = trace_value_;
+  }
+
+  // w <- w + step e over every weight (zero traces skipped: see above).
+  void update(double step) {
+    std::vector<double>& w = cmac_.weights();
+    const std::size_t n = w.size();
+    for (std::size_t f = 0; f < n; ++f)
+      if (traces_[f] != 0.0) w[f] += step * traces_[f];
+  }
+
+  const std::vector<double>& weights() const { return cmac_.weights(); }
+  const std::vector<double>& traces() const { return traces_; }
+  const Cmac& cmac() const { return cmac_; }
+
+ private:
+  Cmac cmac_;  // tile geometry and weights; its own traces stay unused
+  std::size_t state_size_;
+  std::vector<double> candidates_;  // the candidates' action parts, row after row
+  std::vector<double> traces_;      // one per weight
+  std::vector<std::uint32_t> tiles_;
+  mutable std::vector<double> point_;
+  double trace_value_;
+};
+
+}  // namespace rli

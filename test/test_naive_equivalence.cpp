@@ -1,0 +1,106 @@
+// The fast approximators give the same per-trial results as the naive ones
+// (issue 6): SarsaAgent<Cmac> and SarsaAgent<NaiveCmac>, built from the
+// paper's configurations, agree bit for bit on every trial's cost and steps,
+// for both environments and both skewings, over a few replications. The
+// fast agent built here also matches the runner's (run_replication), so
+// the comparison is about the agent the experiments use.
+#define BOOST_TEST_MODULE naive_equivalence
+#include <boost/test/unit_test.hpp>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bench/bench_agents.h"
+#include "lib/config.h"
+#include "lib/runner.h"
+
+namespace {
+
+using namespace rli;
+
+constexpr int kReplications = 3;
+constexpr int kTrials = 12;
+
+ExperimentConfig load(const std::string& environment, const std::string& approximator, const std::string& skewing) {
+  return config_from_file(config_dir() + "/" + environment + "_" + approximator + ".ini",
+                          {"--skewing", skewing, "--trials", std::to_string(kTrials)});
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void check_same(const std::vector<bench::TrialOutcome>& fast, const std::vector<bench::TrialOutcome>& naive,
+                const std::string& what) {
+  BOOST_TEST_REQUIRE(fast.size() == naive.size());
+  for (std::size_t t = 0; t < fast.size(); ++t) {
+    BOOST_TEST_CONTEXT(what << ", trial " << t + 1) {
+      BOOST_TEST(fast[t].steps == naive[t].steps);
+      BOOST_TEST(same_bits(fast[t].cost, naive[t].cost), "cost " << fast[t].cost << " vs " << naive[t].cost);
+      BOOST_TEST(fast[t].terminal == naive[t].terminal);
+    }
+  }
+}
+
+void check_cmac(const std::string& environment, const std::string& skewing) {
+  const ExperimentConfig c = load(environment, "cmac", skewing);
+  for (int r = 0; r < kReplications; ++r) {
+    const AgentContext ctx = make_agent_context(c, static_cast<std::uint64_t>(r));
+    auto fast = bench::make_sarsa(ctx, bench::make_fast_cmac(c, ctx));
+    auto naive = bench::make_sarsa(ctx, bench::make_naive_cmac(c, ctx));
+    const auto f = bench::run_trials(c, *fast, c.trials);
+    const auto n = bench::run_trials(c, *naive, c.trials);
+    const std::string what = c.id() + ", replication " + std::to_string(r);
+    check_same(f, n, what);
+    // The learnt weights too, bit for bit.
+    const auto& wf = fast->approximator().weights();
+    const auto& wn = naive->approximator().weights();
+    BOOST_TEST_REQUIRE(wf.size() == wn.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < wf.size(); ++i) differing += same_bits(wf[i], wn[i]) ? 0 : 1;
+    BOOST_TEST(differing == 0u, what << ": " << differing << " weights differ");
+    // And the runner's agent is the one compared here.
+    const ReplicationResult run = run_replication(c, r);
+    BOOST_TEST_REQUIRE(run.trials.size() == f.size());
+    for (std::size_t t = 0; t < f.size(); ++t) {
+      BOOST_TEST(run.trials[t].steps == f[t].steps);
+      BOOST_TEST(same_bits(run.trials[t].cost, f[t].cost));
+    }
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(cmac_double_integrator_uniform) { check_cmac("double_integrator", "uniform"); }
+BOOST_AUTO_TEST_CASE(cmac_double_integrator_nonuniform) { check_cmac("double_integrator", "nonuniform"); }
+BOOST_AUTO_TEST_CASE(cmac_pendulum_uniform) { check_cmac("pendulum", "uniform"); }
+BOOST_AUTO_TEST_CASE(cmac_pendulum_nonuniform) { check_cmac("pendulum", "nonuniform"); }
+
+// The naive one-step search, the fast one and value() agree at arbitrary
+// states after learning (not only along the trajectories above).
+BOOST_AUTO_TEST_CASE(cmac_search_after_learning) {
+  const ExperimentConfig c = load("double_integrator", "cmac", "nonuniform");
+  const AgentContext ctx = make_agent_context(c, 0);
+  auto fast = bench::make_sarsa(ctx, bench::make_fast_cmac(c, ctx));
+  auto naive = bench::make_sarsa(ctx, bench::make_naive_cmac(c, ctx));
+  bench::run_trials(c, *fast, 5);
+  bench::run_trials(c, *naive, 5);
+  const Cmac& f = fast->approximator();
+  const NaiveCmac& n = naive->approximator();
+  const std::size_t C = f.num_candidates();
+  BOOST_TEST_REQUIRE(n.num_candidates() == C);
+  const auto ranges = ctx.skewed_ranges();
+  const auto candidates = ctx.skewed_candidates();
+  Random random(7, 0);
+  std::vector<double> qf(C), qn(C);
+  for (int k = 0; k < 200; ++k) {
+    double x[3];
+    for (int i = 0; i < 2; ++i) x[i] = random.uniform(ranges[i].lo, ranges[i].hi);
+    f.evaluate_candidates(x, qf.data());
+    n.evaluate_candidates(x, qn.data());
+    for (std::size_t j = 0; j < C; ++j) {
+      x[2] = candidates[j];
+      BOOST_TEST(same_bits(qf[j], qn[j]));
+      BOOST_TEST(same_bits(qf[j], f.value(x)));
+    }
+  }
+}
