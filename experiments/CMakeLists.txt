@@ -5,6 +5,7 @@ add_library(experiments_lib STATIC
   lib/agent_factory.h
   lib/cli.cpp lib/cli.h
   lib/config.cpp lib/config.h
+  lib/checkpoint.cpp lib/checkpoint.h
   lib/experiment_main.cpp lib/experiment_main.h
   lib/factory.cpp lib/factory.h
   lib/interrupt.cpp lib/interrupt.h

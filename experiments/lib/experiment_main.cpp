@@ -1,10 +1,18 @@
 #include "lib/experiment_main.h"
 
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <string_view>
+#include <system_error>
+#include <unistd.h>
 
+#include "lib/checkpoint.h"
 #include "lib/cli.h"
 #include "lib/config.h"
+#include "lib/factory.h"
 #include "lib/interrupt.h"
 #include "lib/progress.h"
 #include "lib/results_io.h"
@@ -12,43 +20,157 @@
 
 namespace rli {
 
+namespace {
+
+// Removes every "--resume" from argv (load_config does not know it); true if there was one.
+bool take_resume(int& argc, char* argv[]) {
+  bool found = false;
+  int kept = 0;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0 && std::string_view(argv[i]) == "--resume") {
+      found = true;
+      continue;
+    }
+    argv[kept++] = argv[i];
+  }
+  argc = kept;
+  argv[argc] = nullptr;
+  return found;
+}
+
+std::string shell_quote(const std::string& s) {
+  bool plain = !s.empty();
+  for (char ch : s)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || std::string_view("_./=:,+-@%^").find(ch) != std::string_view::npos))
+      plain = false;
+  if (plain) return s;
+  std::string q(1, '\'');
+  for (char ch : s) {
+    if (ch == '\'') q += "'\\''";
+    else q += ch;
+  }
+  q += '\'';
+  return q;
+}
+
+// Everything a run can reject is rejected before anything is written: the
+// agent and environment of replication 0 are built once here (tilings over
+// unknown variables, skewing exponents), then the output folder is created and
+// probed for writing.
+void check_before_run(const ExperimentConfig& c) {
+  try {
+    (void)make_environment(c);
+    (void)make_agent(c, 0);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
+}
+
+void prepare_output(const std::filesystem::path& out) {
+  auto fail = [&](const std::string& why) {
+    throw cli::UsageError("output = " + out.string() + ": " + why + "; accepted: a folder that can be created and written");
+  };
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) fail("cannot create the folder (" + ec.message() + ")");
+  if (!std::filesystem::is_directory(out, ec)) fail("not a folder");
+  const auto probe = out / (".write-probe." + std::to_string(::getpid()));
+  {
+    std::ofstream p(probe);
+    if (!p) fail("cannot write in the folder");
+  }
+  std::filesystem::remove(probe, ec);
+}
+
+}  // namespace
+
 int experiment_main(int argc, char* argv[], const std::string& program, const std::string& description,
                     const std::string& config_file) {
   return cli::guarded_main(program, [&]() -> int {
+    const std::string command_line = [&] {
+      std::string s;
+      for (int i = 0; i < argc; ++i) {
+        if (i > 0) s += ' ';
+        s += shell_quote(argv[i]);
+      }
+      return s;
+    }();
+    const bool resume = take_resume(argc, argv);
     ExperimentConfig c;
-    if (!load_config(argc, argv, program, description, config_dir() + "/" + config_file, c)) return 0;
+    if (!load_config(argc, argv, program, description, config_dir() + "/" + config_file, c)) {
+      std::cout << "Interrupted runs\n"
+                   "  --resume              continue an interrupted run: reuse the finished replications kept in\n"
+                   "                        <output>/replications/ (same options as the interrupted run)\n\n";
+      return 0;
+    }
+    check_before_run(c);
     const std::filesystem::path out = c.output;
-    std::filesystem::create_directories(out);
+    prepare_output(out);
+
+    Checkpoints done;
+    if (resume) {
+      try {
+        done = load_checkpoints(out, c);
+      } catch (const CheckpointError& e) {
+        throw cli::UsageError(e.what());
+      }
+      std::fprintf(stderr, "%s: resuming: %d of %d replications already finished in %s\n", program.c_str(),
+                   done.count, c.replications, checkpoint_folder(out).c_str());
+    } else {
+      remove_checkpoints(out);  // a fresh run: stale checkpoints of an earlier run must not be mixed in
+    }
+
     InterruptGuard interrupt;
     ProgressLine progress(c.id());
     RunOptions options;
     options.progress = [&](const Progress& p) { progress(p); };
     options.stop = &interrupt.flag();
+    options.skip = done.present;
+    options.on_finished = [&](int r, const ReplicationResult& result) { save_replication(out, c, r, result); };
     RunResult run = run_experiment(c, options);
     progress.finish();
+    for (std::size_t r = 0; r < done.present.size(); ++r)
+      if (done.present[r]) run.replications[r] = std::move(done.results[r]);
+
     if (run.interrupted) {
-      std::fprintf(stderr, "%s: interrupted; no result written\n", program.c_str());
+      int finished = 0;
+      for (const auto& rep : run.replications) finished += rep.finished ? 1 : 0;
+      std::fprintf(stderr,
+                   "%s: interrupted: %d of %d replications finished, kept in %s; no trials.csv or summary.json written\n"
+                   "%s: to resume: %s --resume\n",
+                   program.c_str(), finished, c.replications, checkpoint_folder(out).c_str(), program.c_str(),
+                   command_line.c_str());
       return 130;
     }
     write_trials_csv(out / "trials.csv", c, run);
     const auto entry = summary_entry(c, run, "trials.csv");
     write_json(out / "summary.json",
                summary_document(c.replications, c.seed, run.wall_seconds, nlohmann::json::array({entry})));
+    remove_checkpoints(out);  // the run is complete: trials.csv holds every replication
+
     const auto& cost = entry["cost"];
     const auto& steps = entry["steps"];
-    std::printf("%s: trial %d, %d replications: cost %.4f (se %.4f, sd %.4f), steps %.1f", c.id().c_str(),
-                entry["report_trial"].get<int>(), c.replications, cost["mean"].get<double>(),
-                cost["se"].get<double>(), cost["sd"].get<double>(), steps["mean"].get<double>());
+    auto number = [](const nlohmann::json& x) { return x.is_number() ? x.get<double>() : std::nan(""); };
+    std::printf("%s: trial %d, %d replications: ", c.id().c_str(), entry["report_trial"].get<int>(), c.replications);
+    if (cost["n"].get<int>() > 0)
+      std::printf("cost %.4f (se %.4f, sd %.4f), steps %.1f", number(cost["mean"]), number(cost["se"]),
+                  number(cost["sd"]), number(steps["mean"]));
+    else
+      std::printf("no replication reached the reported trial");
     if (entry["first_all_in_bounds_trial"].is_null())
       std::printf("; never all in bounds");
     else
       std::printf("; all in bounds first at trial %d", entry["first_all_in_bounds_trial"].get<int>());
-    if (entry["diverged_replications"].get<int>() > 0)
-      std::printf("; %d replications DIVERGED", entry["diverged_replications"].get<int>());
+    const int diverged = entry["diverged_replications"].get<int>();
+    if (diverged > 0) std::printf("; %d replications DIVERGED", diverged);
     std::printf("\n%s: wrote %s/trials.csv and %s/summary.json (%.2f s)\n", program.c_str(), out.c_str(),
                 out.c_str(), run.wall_seconds);
+    std::fflush(stdout);
     for (const auto& m : entry["messages"]) std::fprintf(stderr, "%s: %s\n", program.c_str(), m.get<std::string>().c_str());
-    return entry["diverged_replications"].get<int>() > 0 ? 1 : 0;
+    if (diverged > 0)
+      std::fprintf(stderr, "%s: error: %d of %d replications diverged (see the messages above and summary.json)\n",
+                   program.c_str(), diverged, c.replications);
+    return diverged > 0 ? 1 : 0;
   });
 }
 

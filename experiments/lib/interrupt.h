@@ -1,6 +1,8 @@
 #pragma once
 // SIGINT / SIGTERM set a flag the runner polls between trials, so a run
-// stops cleanly instead of dying mid-write. One guard at a time.
+// stops cleanly instead of dying mid-write. The first signal only sets the
+// flag; a second one of the same kind gets the default action (the program
+// dies at once, as a user pressing Ctrl-C twice expects). One guard at a time.
 
 #include <atomic>
 
@@ -14,6 +16,7 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
   const std::atomic<bool>& flag() const;
   bool interrupted() const { return flag().load(); }
+  int signal_number() const;  // the first signal received, 0 if none
 };
 
 }  // namespace rli

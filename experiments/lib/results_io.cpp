@@ -37,6 +37,8 @@ void write_trials_csv(const std::filesystem::path& path, const ExperimentConfig&
 namespace {
 
 nlohmann::json stats_json(const std::vector<double>& xs) {
+  // No replication to summarise (every one diverged): nulls, never NaN.
+  if (xs.empty()) return {{"mean", nullptr}, {"sd", nullptr}, {"se", nullptr}, {"n", 0}};
   const auto s = report::summarize(xs);
   return {{"mean", s.mean}, {"sd", s.sd}, {"se", s.se}, {"n", s.n}};
 }

@@ -95,22 +95,36 @@ RunResult run_experiment(const ExperimentConfig& c, const RunOptions& options) {
   RunResult run;
   const int n = c.replications;
   run.replications.resize(static_cast<std::size_t>(n));
-  std::atomic<int> next{0}, done{0};
+  auto skipped = [&](int r) {
+    return static_cast<std::size_t>(r) < options.skip.size() && options.skip[static_cast<std::size_t>(r)];
+  };
+  std::atomic<int> next{0}, done{0};  // done: taken and handled; completed: skipped or finished
+  std::atomic<int> completed{0};
   std::mutex error_mutex;
   std::exception_ptr error;
+  std::atomic<bool> failed{false};  // error is set (read by the progress loop without the lock)
   auto worker = [&] {
     for (;;) {
       const int r = next.fetch_add(1);
       if (r >= n) return;
-      if (!options.skip.empty() && options.skip[static_cast<std::size_t>(r)]) {
+      if (skipped(r)) {
+        completed.fetch_add(1);
+        done.fetch_add(1);
+        continue;
+      }
+      if (options.stop != nullptr && options.stop->load()) {  // do not start new replications
         done.fetch_add(1);
         continue;
       }
       try {
-        run.replications[static_cast<std::size_t>(r)] = run_replication(c, r, options.stop);
+        auto& result = run.replications[static_cast<std::size_t>(r)];
+        result = run_replication(c, r, options.stop);
+        if (result.finished && options.on_finished) options.on_finished(r, result);
+        if (result.finished) completed.fetch_add(1);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
+        failed.store(true);
         next.store(n);
       }
       done.fetch_add(1);
@@ -123,16 +137,18 @@ RunResult run_experiment(const ExperimentConfig& c, const RunOptions& options) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   if (options.progress) {
-    while (done.load() < n && !error) {
-      options.progress({done.load(), n, elapsed()});
-      for (int i = 0; i < 10 && done.load() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    while (done.load() < n && !failed.load()) {
+      options.progress({completed.load(), n, elapsed()});
+      for (int i = 0; i < 10 && done.load() < n && !failed.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   }
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
-  if (options.progress) options.progress({done.load(), n, elapsed()});
+  if (options.progress) options.progress({completed.load(), n, elapsed()});
   run.wall_seconds = elapsed();
-  if (options.stop != nullptr && options.stop->load()) run.interrupted = true;
+  for (int r = 0; r < n; ++r) {
+    if (!skipped(r) && !run.replications[static_cast<std::size_t>(r)].finished) run.interrupted = true;
+  }
   return run;
 }
 

@@ -32,7 +32,7 @@ struct ReplicationResult {
 struct RunResult {
   std::vector<ReplicationResult> replications;
   double wall_seconds = 0.0;
-  bool interrupted = false;
+  bool interrupted = false;  // stopped before every (not skipped) replication finished
 };
 
 // Progress of a run, reported from the calling thread about twice a second.
@@ -46,6 +46,10 @@ struct RunOptions {
   std::function<void(const Progress&)> progress;  // may be empty
   const std::atomic<bool>* stop = nullptr;        // set to stop after the current trials
   std::vector<bool> skip;                         // replications already done (resume)
+  // Called in the worker thread as soon as a replication has finished
+  // (finished == true, diverged or not), e.g. to keep it on disk; an
+  // exception stops the run and is rethrown by run_experiment.
+  std::function<void(int replication, const ReplicationResult&)> on_finished;
 };
 
 // Runs one replication in the calling thread.
