@@ -45,8 +45,6 @@ void CaseBasedParameters::validate() const {
     if (!std::isfinite(m)) bad("metric", std::to_string(m), "finite numbers");
   const std::size_t limit = std::min<std::size_t>(kMaxCasesLimit, 0xFFFFFFFEu / static_cast<std::size_t>(actions + 1));
   if (max_cases < 1 || max_cases > limit) bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(limit));
-  if (search == NeighbourSearch::joint_grid)
-    bad("search", to_string(search), "grid, brute (joint_grid is for the instance-based approximator)");
 }
 
 CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
@@ -119,8 +117,7 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   coords_.reserve(reserve * S);
   values_.reserve(reserve * stride_);
   if (grid_) grid_->reserve(reserve);
-  near_ids_.reserve(256);
-  near_d2_.reserve(256);
+  near_.reserve(256);
   weights_.reserve(256);
 }
 
@@ -169,19 +166,25 @@ void CaseBased::action_weights(double u, double* w) const {
   for (std::size_t j = 0; j < actions_; ++j) w[j] /= sum;
 }
 
-bool CaseBased::blend_neighbours(const double* z, double& a, double* b) const {
-  double sum_w = 0.0, sum_a = 0.0;
-  std::fill_n(b, actions_, 0.0);
+void CaseBased::gather(const double* z, double radius2) const {
+  near_.clear();
   for_each_candidate_case(z, [&](std::uint32_t i) {
     const double d2 = state_distance2(&coords_[i * state_size_], z);
-    if (d2 <= radius_k2_) {  // eq. 17
-      const double w = kernel_x_(d2);
-      const double* v = &values_[i * stride_];
-      sum_w += w;
-      sum_a += w * v[0];
-      for (std::size_t j = 0; j < actions_; ++j) b[j] += w * v[1 + j];
-    }
+    if (d2 <= radius2) near_.push_back({i, d2});
   });
+  if (grid_) sort_by_index(near_);
+}
+
+bool CaseBased::blend(double& a, double* b) const {
+  double sum_w = 0.0, sum_a = 0.0;
+  std::fill_n(b, actions_, 0.0);
+  for (const Neighbour& n : near_) {
+    const double w = kernel_x_(n.d2);
+    const double* v = &values_[n.id * stride_];
+    sum_w += w;
+    sum_a += w * v[0];
+    for (std::size_t j = 0; j < actions_; ++j) b[j] += w * v[1 + j];
+  }
   if (!(sum_w > 0.0)) return false;
   a = sum_a / sum_w;
   for (std::size_t j = 0; j < actions_; ++j) b[j] /= sum_w;
@@ -197,8 +200,9 @@ double CaseBased::combine(double a, const double* b, const double* w) const {
 
 double CaseBased::value(const double* point) const {
   space_.map(point, z_.data());
+  gather(z_.data(), radius_k2_);  // NN_q, eq. 17
   double a = 0.0;
-  if (!blend_neighbours(z_.data(), a, b_.data())) return 0.0;  // no neighbour
+  if (!blend(a, b_.data())) return 0.0;  // no neighbour
   action_weights(z_[state_size_], wu_.data());
   return combine(a, b_.data(), wu_.data());
 }
@@ -208,8 +212,9 @@ void CaseBased::evaluate_candidates(const double* state, double* q) const {
   std::copy_n(state, S, z_.data());
   z_[S] = ranges_[S].lo;
   space_.map(z_.data(), z_.data());
+  gather(z_.data(), radius_k2_);  // NN_q, eq. 17: once for all candidates
   double a = 0.0;
-  if (!blend_neighbours(z_.data(), a, b_.data())) {
+  if (!blend(a, b_.data())) {
     std::fill_n(q, candidates_.size(), 0.0);
     return;
   }
@@ -249,14 +254,11 @@ std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const
 
 void CaseBased::neighbours(const double* state, std::vector<std::uint32_t>& out) const {
   out.clear();
-  std::vector<double> point(state, state + state_size_);
-  point.push_back(ranges_[state_size_].lo);
-  std::vector<double> z(state_size_ + 1);
-  space_.map(point.data(), z.data());
-  for_each_candidate_case(z.data(), [&](std::uint32_t i) {
-    if (state_distance2(&coords_[i * state_size_], z.data()) <= radius_k2_) out.push_back(i);
-  });
-  std::sort(out.begin(), out.end());
+  std::copy_n(state, state_size_, z_.data());
+  z_[state_size_] = ranges_[state_size_].lo;
+  space_.map(z_.data(), z_.data());
+  gather(z_.data(), radius_k2_);
+  for (const Neighbour& n : near_) out.push_back(n.id);
 }
 
 void CaseBased::visit(const double* point, double decay, double cutoff) {
@@ -264,17 +266,14 @@ void CaseBased::visit(const double* point, double decay, double cutoff) {
   space_.map(point, z_.data());
   const double* z = z_.data();
 
-  near_ids_.clear();
-  near_d2_.clear();
+  // The cases within max(tau_k^x, tau_d): enough to decide d_min > tau_d.
+  gather(z, std::max(radius_k2_, radius_d2_));
   double nearest2 = std::numeric_limits<double>::infinity();
-  for_each_candidate_case(z, [&](std::uint32_t i) {
-    const double d2 = state_distance2(&coords_[i * state_size_], z);
-    nearest2 = std::min(nearest2, d2);
-    if (d2 <= radius_k2_) {
-      near_ids_.push_back(i);
-      near_d2_.push_back(d2);
-    }
-  });
+  for (const Neighbour& m : near_) nearest2 = std::min(nearest2, m.d2);
+  std::size_t kept = 0;  // NN(x, u): within tau_k^x (eq. 17)
+  for (const Neighbour& m : near_)
+    if (m.d2 <= radius_k2_) near_[kept++] = m;
+  near_.resize(kept);
 
   // Case addition criterion: d^x_min > tau_d (section 3.3.3).
   if (nearest2 > radius_d2_) {
@@ -283,35 +282,22 @@ void CaseBased::visit(const double* point, double decay, double cutoff) {
     } else {
       double q0 = 0.0;
       std::fill(scratch_.begin(), scratch_.end(), 0.0);
-      if (parameters_.initial_value == NewCaseValue::estimate && !near_ids_.empty()) {
-        // Q_i = A and Q_ij = B_j: the new case alone reproduces the current
-        // estimate (eqs. 18-19) at its state, for every action.
-        double sum_w = 0.0;
-        for (std::size_t n = 0; n < near_ids_.size(); ++n) {
-          const double w = kernel_x_(near_d2_[n]);
-          const double* v = &values_[near_ids_[n] * stride_];
-          sum_w += w;
-          q0 += w * v[0];
-          for (std::size_t j = 0; j < actions_; ++j) scratch_[j] += w * v[1 + j];
-        }
-        q0 /= sum_w;
-        for (double& s : scratch_) s /= sum_w;
-      }
+      // Q_i = A and Q_ij = B_j: the new case alone reproduces the current
+      // estimate (eqs. 18-19) at its state, for every action (0 without
+      // neighbours: blend() then leaves q0 and scratch_ at 0).
+      if (parameters_.initial_value == NewCaseValue::estimate) blend(q0, scratch_.data());
       const std::uint32_t id = append(z, q0, scratch_.data());
-      if (parameters_.addition == CaseAddition::before) {
-        near_ids_.push_back(id);
-        near_d2_.push_back(0.0);
-      }
+      if (parameters_.addition == CaseAddition::before) near_.push_back({id, 0.0});  // the largest index: order kept
     }
   }
 
   // Replacing traces on NN(x, u).
-  const std::size_t n = near_ids_.size();
+  const std::size_t n = near_.size();
   if (n == 0) return;
   weights_.resize(n);
   double sum_w = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
-    weights_[j] = kernel_x_(near_d2_[j]);
+    weights_[j] = kernel_x_(near_[j].d2);
     sum_w += weights_[j];
   }
   action_weights(z_[state_size_], wu_.data());
@@ -323,7 +309,7 @@ void CaseBased::visit(const double* point, double decay, double cutoff) {
   };
   for (std::size_t m = 0; m < n; ++m) {
     const double wx = weights_[m] / sum_w;
-    const auto f = static_cast<std::uint32_t>(near_ids_[m] * stride_);
+    const auto f = static_cast<std::uint32_t>(near_[m].id * stride_);
     set(f, (1.0 - rho) * wx);  // eq. 22
     for (std::size_t j = 0; j < actions_; ++j)
       set(f + 1 + static_cast<std::uint32_t>(j), gradient ? wx * rho * wu_[j] : rho * wu_[j]);  // eq. 23

@@ -128,8 +128,11 @@ class CaseBased {
   double state_distance2(const double* c, const double* z) const;  // (d^x)^2
   // w^u_j(u) = K^u(d^u_j) / sum_l K^u(d^u_l), u in search coordinates.
   void action_weights(double u, double* w) const;
-  // A and B_j (into b) from the neighbours of z; false if there are none.
-  bool blend_neighbours(const double* z, double& a, double* b) const;
+  // near_ = the cases within radius2 (on d^x) of z, in index order.
+  void gather(const double* z, double radius2) const;
+  // A = sum w^x_i Q_i and B_j = sum w^x_i Q_ij (into b) over near_; false
+  // if near_ is empty.
+  bool blend(double& a, double* b) const;
   double combine(double a, const double* b, const double* w) const;
   std::uint32_t append(const double* z, double q, const double* qa);
 
@@ -157,8 +160,7 @@ class CaseBased {
   mutable std::vector<double> b_;        // N
   mutable std::vector<double> wu_;       // N
   mutable std::vector<double> scratch_;  // N
-  mutable std::vector<std::uint32_t> near_ids_;
-  mutable std::vector<double> near_d2_;
+  mutable std::vector<Neighbour> near_;
   mutable std::vector<double> weights_;
 };
 

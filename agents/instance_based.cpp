@@ -45,10 +45,10 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
   radius_k2_ = squared_radius(parameters_.threshold, parameters_.tau_k);
   radius_d2_ = squared_radius(parameters_.threshold, parameters_.tau_d);
   const double radius = std::sqrt(std::max(radius_k2_, radius_d2_));
-  if (parameters_.search == NeighbourSearch::grid)
-    grid_.emplace(radius, space_.grid_axes(state_size_));
-  else if (parameters_.search == NeighbourSearch::joint_grid)
-    grid_.emplace(radius, space_.grid_axes(dims_));
+  // The grid indexes the state variables only: one lookup then serves
+  // every candidate action of the one-step search (a grid over the whole
+  // point, tried too, was slower: doc/MEMORY_BASED.md).
+  if (parameters_.search == NeighbourSearch::grid) grid_.emplace(radius, space_.grid_axes(state_size_));
 
   // The candidates' action parts in search coordinates.
   z_.assign(dims_, 0.0);
@@ -64,8 +64,7 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
   coords_.reserve(reserve * dims_);
   values_.reserve(reserve);
   if (grid_) grid_->reserve(reserve);
-  near_ids_.reserve(256);
-  near_d2_.reserve(256);
+  near_.reserve(256);
   weights_.reserve(256);
 }
 
@@ -99,17 +98,25 @@ double InstanceBased::full_distance2(const double* c, const double* z, double st
   return d2;
 }
 
-double InstanceBased::value_at(const double* z) const {
-  double sum_w = 0.0, sum_wq = 0.0;
+void InstanceBased::gather(const double* z, double radius2, bool state_only) const {
+  near_.clear();
   for_each_candidate_case(z, [&](std::uint32_t i) {
     const double* c = &coords_[i * dims_];
-    const double d2 = full_distance2(c, z, state_distance2(c, z));
-    if (d2 <= radius_k2_) {  // eq. 13
-      const double w = kernel_(d2);
-      sum_w += w;
-      sum_wq += w * values_[i];
-    }
+    const double ds2 = state_distance2(c, z);
+    const double d2 = state_only ? ds2 : full_distance2(c, z, ds2);
+    if (d2 <= radius2) near_.push_back({i, d2});
   });
+  if (grid_) sort_by_index(near_);
+}
+
+double InstanceBased::value_at(const double* z) const {
+  gather(z, radius_k2_, /*state_only=*/false);  // NN_q, eq. 13
+  double sum_w = 0.0, sum_wq = 0.0;
+  for (const Neighbour& n : near_) {
+    const double w = kernel_(n.d2);
+    sum_w += w;
+    sum_wq += w * values_[n.id];
+  }
   return sum_w > 0.0 ? sum_wq / sum_w : 0.0;  // eq. 14; no neighbour: 0
 }
 
@@ -120,43 +127,21 @@ double InstanceBased::value(const double* point) const {
 
 void InstanceBased::evaluate_candidates(const double* state, double* q) const {
   const std::size_t A = dims_ - state_size_;
-  if (parameters_.search == NeighbourSearch::joint_grid) {
-    // The grid cells depend on the action: one lookup per candidate.
-    std::copy_n(state, state_size_, z_.data());
-    for (std::size_t k = state_size_; k < dims_; ++k) z_[k] = ranges_[k].lo;
-    space_.map(z_.data(), z_.data());
-    for (std::size_t c = 0; c < num_candidates_; ++c) {
-      std::copy_n(&candidate_actions_[c * A], A, &z_[state_size_]);
-      q[c] = value_at(z_.data());
-    }
-    return;
-  }
-  // The cases whose state lies within tau_k of the state, found once
-  // (grid cells over the state, or one scan), then filtered per candidate
-  // in the same order value() visits them.
+  // The cases whose state lies within tau_k of the state, found once, then
+  // filtered per candidate action; in index order, as value() sums them.
   std::copy_n(state, state_size_, z_.data());
   for (std::size_t k = state_size_; k < dims_; ++k) z_[k] = ranges_[k].lo;
   space_.map(z_.data(), z_.data());
-  near_ids_.clear();
-  near_d2_.clear();
-  for_each_candidate_case(z_.data(), [&](std::uint32_t i) {
-    const double ds2 = state_distance2(&coords_[i * dims_], z_.data());
-    if (ds2 <= radius_k2_) {
-      near_ids_.push_back(i);
-      near_d2_.push_back(ds2);
-    }
-  });
-  const std::size_t n = near_ids_.size();
+  gather(z_.data(), radius_k2_, /*state_only=*/true);
   for (std::size_t c = 0; c < num_candidates_; ++c) {
     std::copy_n(&candidate_actions_[c * A], A, &z_[state_size_]);
     double sum_w = 0.0, sum_wq = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::uint32_t i = near_ids_[j];
-      const double d2 = full_distance2(&coords_[i * dims_], z_.data(), near_d2_[j]);
+    for (const Neighbour& n : near_) {
+      const double d2 = full_distance2(&coords_[n.id * dims_], z_.data(), n.d2);
       if (d2 <= radius_k2_) {  // eq. 13
         const double w = kernel_(d2);
         sum_w += w;
-        sum_wq += w * values_[i];
+        sum_wq += w * values_[n.id];
       }
     }
     q[c] = sum_w > 0.0 ? sum_wq / sum_w : 0.0;  // eq. 14
@@ -191,13 +176,9 @@ std::uint32_t InstanceBased::add_case(const double* point, double q) {
 
 void InstanceBased::neighbours(const double* point, std::vector<std::uint32_t>& out) const {
   out.clear();
-  std::vector<double> z(dims_);
-  space_.map(point, z.data());
-  for_each_candidate_case(z.data(), [&](std::uint32_t i) {
-    const double* c = &coords_[i * dims_];
-    if (full_distance2(c, z.data(), state_distance2(c, z.data())) <= radius_k2_) out.push_back(i);
-  });
-  std::sort(out.begin(), out.end());
+  space_.map(point, z_.data());
+  gather(z_.data(), radius_k2_, /*state_only=*/false);
+  for (const Neighbour& n : near_) out.push_back(n.id);
 }
 
 void InstanceBased::visit(const double* point, double decay, double cutoff) {
@@ -205,20 +186,15 @@ void InstanceBased::visit(const double* point, double decay, double cutoff) {
   space_.map(point, z_.data());
   const double* z = z_.data();
 
-  // Neighbours within tau_k, and the nearest case (searched within
-  // max(tau_k, tau_d), enough to decide d_min > tau_d).
-  near_ids_.clear();
-  near_d2_.clear();
+  // The cases within max(tau_k, tau_d): enough to decide d_min > tau_d.
+  gather(z, std::max(radius_k2_, radius_d2_), /*state_only=*/false);
   double nearest2 = std::numeric_limits<double>::infinity();
-  for_each_candidate_case(z, [&](std::uint32_t i) {
-    const double* c = &coords_[i * dims_];
-    const double d2 = full_distance2(c, z, state_distance2(c, z));
-    nearest2 = std::min(nearest2, d2);
-    if (d2 <= radius_k2_) {
-      near_ids_.push_back(i);
-      near_d2_.push_back(d2);
-    }
-  });
+  for (const Neighbour& n : near_) nearest2 = std::min(nearest2, n.d2);
+  // Keep NN(point) = the cases within tau_k (eq. 13).
+  std::size_t kept = 0;
+  for (const Neighbour& n : near_)
+    if (n.d2 <= radius_k2_) near_[kept++] = n;
+  near_.resize(kept);
 
   // Case addition criterion: d_min > tau_d (section 3.3.3).
   if (nearest2 > radius_d2_) {
@@ -228,32 +204,29 @@ void InstanceBased::visit(const double* point, double decay, double cutoff) {
       double q0 = 0.0;
       if (parameters_.initial_value == NewCaseValue::estimate) {  // eq. 14 at the new case's position
         double sum_w = 0.0, sum_wq = 0.0;
-        for (std::size_t j = 0; j < near_ids_.size(); ++j) {
-          const double w = kernel_(near_d2_[j]);
+        for (const Neighbour& n : near_) {
+          const double w = kernel_(n.d2);
           sum_w += w;
-          sum_wq += w * values_[near_ids_[j]];
+          sum_wq += w * values_[n.id];
         }
         q0 = sum_w > 0.0 ? sum_wq / sum_w : 0.0;
       }
       const std::uint32_t id = append(z, q0);
-      if (parameters_.addition == CaseAddition::before) {
-        near_ids_.push_back(id);
-        near_d2_.push_back(0.0);
-      }
+      if (parameters_.addition == CaseAddition::before) near_.push_back({id, 0.0});  // the largest index: order kept
     }
   }
 
   // Replacing traces on NN(point): e_i = K(d_i) / sum_j K(d_j) (eq. 16).
-  const std::size_t n = near_ids_.size();
+  const std::size_t n = near_.size();
   weights_.resize(n);
   double sum_w = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
-    weights_[j] = kernel_(near_d2_[j]);
+    weights_[j] = kernel_(near_[j].d2);
     sum_w += weights_[j];
   }
   for (std::size_t j = 0; j < n; ++j) {
     const double e = weights_[j] / sum_w;
-    const std::uint32_t i = near_ids_[j];
+    const std::uint32_t i = near_[j].id;
     // A trace below the cut-off is dropped, as decay() does.
     if (e >= cutoff || traces_.get(i) != 0.0) traces_.replace(i, e);
   }

@@ -24,9 +24,9 @@
 // visits that wanted one.
 //
 // Neighbour search: a uniform grid over the state variables (default; one
-// state lookup serves all candidate actions of the one-step search), a grid
-// over the whole point, or a scan of the whole memory. All three give the
-// same neighbours in the same order, hence bit-identical values.
+// state lookup serves all candidate actions of the one-step search) or a
+// scan of the whole memory. Both give the same neighbours, summed in index
+// order, hence bit-identical values and runs.
 
 #include <cstdint>
 #include <optional>
@@ -50,7 +50,7 @@ struct InstanceBasedParameters {
   NewCaseValue initial_value = NewCaseValue::zero;    // a new case's Q: 0 or the current estimate
   CaseAddition addition = CaseAddition::before;       // new case among the visit's neighbours, or not
   std::size_t max_cases = 100000;                     // memory bound
-  NeighbourSearch search = NeighbourSearch::grid;     // grid over the state | joint_grid | brute
+  NeighbourSearch search = NeighbourSearch::grid;     // grid over the state variables | brute
   void validate() const;  // throws std::invalid_argument naming the parameter
 };
 
@@ -102,6 +102,9 @@ class InstanceBased {
   void for_each_candidate_case(const double* z, F&& f) const;
   double state_distance2(const double* c, const double* z) const;
   double full_distance2(const double* c, const double* z, double state_d2) const;
+  // near_ = the cases within radius2 of z (whole point, or its state part
+  // only), in index order.
+  void gather(const double* z, double radius2, bool state_only) const;
   double value_at(const double* z) const;  // z in search coordinates
   std::uint32_t append(const double* z, double q);
 
@@ -121,8 +124,7 @@ class InstanceBased {
   std::size_t cases_refused_ = 0;
   // Scratch, reused every call (no allocation in steady state).
   mutable std::vector<double> z_;
-  mutable std::vector<std::uint32_t> near_ids_;
-  mutable std::vector<double> near_d2_;
+  mutable std::vector<Neighbour> near_;
   mutable std::vector<double> weights_;
 };
 

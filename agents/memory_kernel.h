@@ -5,8 +5,10 @@
 // or not) and the enumerations behind their parameters. Each reading is a
 // recorded decision in doc/MEMORY_BASED.md.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,9 +34,10 @@ enum class NewCaseValue { zero, estimate };
 // (it starts with no trace).
 enum class CaseAddition { before, after };
 // How neighbours are found: a uniform grid over the state variables
-// (default), a grid over the whole state-action point (instance-based
-// only), or a scan of the whole memory (the reference).
-enum class NeighbourSearch { grid, joint_grid, brute };
+// (default) or a scan of the whole memory (the reference). Either way the
+// neighbours are summed in the order of their indices, so the results do
+// not depend on the search.
+enum class NeighbourSearch { grid, brute };
 
 namespace memory_detail {
 
@@ -81,12 +84,33 @@ inline std::string to_string(CaseAddition a) { return a == CaseAddition::before 
 
 inline NeighbourSearch parse_neighbour_search(const std::string& s, const std::string& option = "search") {
   if (s == "grid") return NeighbourSearch::grid;
-  if (s == "joint_grid") return NeighbourSearch::joint_grid;
   if (s == "brute") return NeighbourSearch::brute;
-  memory_detail::bad_choice(option, s, "grid, joint_grid, brute");
+  memory_detail::bad_choice(option, s, "grid, brute");
 }
-inline std::string to_string(NeighbourSearch n) {
-  return n == NeighbourSearch::grid ? "grid" : (n == NeighbourSearch::joint_grid ? "joint_grid" : "brute");
+inline std::string to_string(NeighbourSearch n) { return n == NeighbourSearch::grid ? "grid" : "brute"; }
+
+// A case found near a query: its index and squared distance.
+struct Neighbour {
+  std::uint32_t id;
+  double d2;
+};
+
+// Puts neighbours in index order (the grid yields them cell by cell), so
+// that every sum over them is taken in the same order whatever the search.
+inline void sort_by_index(std::vector<Neighbour>& n) {
+  if (n.size() > 16) {
+    std::sort(n.begin(), n.end(), [](const Neighbour& a, const Neighbour& b) { return a.id < b.id; });
+    return;
+  }
+  for (std::size_t i = 1; i < n.size(); ++i) {  // insertion sort for short lists
+    const Neighbour x = n[i];
+    std::size_t j = i;
+    while (j > 0 && n[j - 1].id > x.id) {
+      n[j] = n[j - 1];
+      --j;
+    }
+    n[j] = x;
+  }
 }
 
 // exp(-d^2 * c) with c = 1/tau^2 or 1/tau (the kernel form), and the

@@ -297,7 +297,9 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
         }
       }
       BOOST_TEST(cbs[0].num_cases() == cbs[1].num_cases());
+      BOOST_TEST(cbs[0].values() == cbs[1].values());
       std::vector<std::uint32_t> n0, n1;
+      std::vector<double> q0(25), q1(25);
       for (int t = 0; t < 200; ++t) {
         x[0] = (rng.uniform() - 0.5) * 2.0 * kPi;
         x[1] = (rng.uniform() - 0.5) * 2.0;
@@ -305,7 +307,10 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
         cbs[0].neighbours(x, n0);
         cbs[1].neighbours(x, n1);
         BOOST_TEST(n0 == n1);
-        BOOST_TEST(cbs[0].value(x) == cbs[1].value(x), tt::tolerance(1e-12));
+        BOOST_TEST(cbs[0].value(x) == cbs[1].value(x));  // bit for bit
+        cbs[0].evaluate_candidates(x, q0.data());
+        cbs[1].evaluate_candidates(x, q1.data());
+        BOOST_TEST(q0 == q1);
       }
     }
   }
@@ -339,7 +344,6 @@ BOOST_AUTO_TEST_CASE(parameters_are_validated) {
   bad([](auto& p) { p.max_cases = 0; });
   bad([](auto& p) { p.metric = {1.0, 2.0, 3.0}; });          // not 2x2
   bad([](auto& p) { p.metric = {1.0, 1.0, 1.0, 1.0}; });     // singular
-  bad([](auto& p) { p.search = rli::NeighbourSearch::joint_grid; });
   BOOST_CHECK_NO_THROW(rli::CaseBasedParameters{}.validate());
   BOOST_CHECK_THROW(rli::parse_action_trace("as_printed"), std::invalid_argument);
   BOOST_CHECK_THROW(rli::parse_action_spacing("uniform"), std::invalid_argument);

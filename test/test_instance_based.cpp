@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(initial_value_and_addition_order) {
 }
 
 BOOST_AUTO_TEST_CASE(one_step_search_equals_per_action_values_bit_for_bit) {
-  for (auto search : {rli::NeighbourSearch::grid, rli::NeighbourSearch::joint_grid, rli::NeighbourSearch::brute})
+  for (auto search : {rli::NeighbourSearch::grid, rli::NeighbourSearch::brute})
     for (std::uint64_t seed = 1; seed <= 20; ++seed) {
       BOOST_TEST_CONTEXT("search " << rli::to_string(search) << ", seed " << seed) {
         rli::Random rng(seed, 3);
@@ -192,17 +192,19 @@ BOOST_AUTO_TEST_CASE(one_step_search_equals_per_action_values_bit_for_bit) {
 
 BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
   // Random memories built by visits (so with case addition), in the raw and
-  // normalised pendulum coordinates with the angle wrapped; the three
-  // searches must find the same neighbour sets and bit-identical values.
+  // normalised pendulum coordinates with the angle wrapped; both searches
+  // must find the same neighbour sets and bit-identical values.
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     BOOST_TEST_CONTEXT("seed " << seed) {
       rli::Random rng(seed, 5);
       rli::InstanceBasedParameters p;
-      p.wrap_periodic = true;
+      p.wrap_periodic = seed % 3 != 0;
       p.scaling = seed % 2 ? rli::DistanceScaling::raw : rli::DistanceScaling::range;
-      p.tau_d = p.tau_k = 0.1 + 0.2 * rng.uniform();
+      p.tau_k = 0.1 + 0.2 * rng.uniform();
+      p.tau_d = p.tau_k * (0.5 + rng.uniform());
+      if (seed % 5 == 0) p.threshold = rli::ThresholdMode::squared;
       std::vector<rli::InstanceBased> ibs;
-      for (auto s : {rli::NeighbourSearch::grid, rli::NeighbourSearch::joint_grid, rli::NeighbourSearch::brute}) {
+      for (auto s : {rli::NeighbourSearch::grid, rli::NeighbourSearch::brute}) {
         p.search = s;
         ibs.emplace_back(p, pendulum_ranges(), 2, candidates(-3.0, 3.0));
       }
@@ -211,24 +213,26 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
         x[0] = (rng.uniform() - 0.5) * 2.0 * kPi;
         x[1] = (rng.uniform() - 0.5) * 2.0;
         x[2] = (rng.uniform() - 0.5) * 6.0;
-        for (auto& ib : ibs) ib.visit(x, 0.5, 1e-4);
-        for (auto& ib : ibs) ib.update(-0.1);
+        for (auto& ib : ibs) {
+          ib.visit(x, 0.5, 1e-4);
+          ib.update(-0.1);
+        }
       }
-      BOOST_TEST(ibs[0].num_cases() == ibs[2].num_cases());
-      BOOST_TEST(ibs[1].num_cases() == ibs[2].num_cases());
-      std::vector<std::uint32_t> n0, n1, n2;
+      BOOST_TEST(ibs[0].num_cases() == ibs[1].num_cases());
+      BOOST_TEST(ibs[0].values() == ibs[1].values());
+      std::vector<std::uint32_t> n0, n1;
+      std::vector<double> q0(25), q1(25);
       for (int t = 0; t < 200; ++t) {
         x[0] = (rng.uniform() - 0.5) * 2.0 * kPi;
         x[1] = (rng.uniform() - 0.5) * 2.0;
         x[2] = (rng.uniform() - 0.5) * 6.0;
         ibs[0].neighbours(x, n0);
         ibs[1].neighbours(x, n1);
-        ibs[2].neighbours(x, n2);
-        BOOST_TEST(n0 == n2);
-        BOOST_TEST(n1 == n2);
-        const double v = ibs[2].value(x);
-        BOOST_TEST(ibs[0].value(x) == v, tt::tolerance(1e-12));
-        BOOST_TEST(ibs[1].value(x) == v, tt::tolerance(1e-12));
+        BOOST_TEST(n0 == n1);
+        BOOST_TEST(ibs[0].value(x) == ibs[1].value(x));  // bit for bit
+        ibs[0].evaluate_candidates(x, q0.data());
+        ibs[1].evaluate_candidates(x, q1.data());
+        BOOST_TEST(q0 == q1);
       }
     }
   }

@@ -9,16 +9,17 @@
 // (doc/MEMORY_BASED.md, "thresholds and kernel"). With d <= tau_k and
 // exp(-d^2/tau^2) no replication stays in bounds by trial 50.
 //
-// Measured with these 4 seeds: trial 50 mean cost 3.70 (instance-based)
-// and 2.33 (case-based) against about 51 at trial 1; 0.90 and 0.975 of the
-// last 10 trials in bounds. Over 36 replications: 3.95 +- 0.36 and
-// 2.61 +- 0.16 (mean +- se), every replication in bounds at trial 50, 0.975
-// and 0.994 of the last 10 trials in bounds. Single replications relapse
-// now and then (one failed trial among the last ten), so the assertions are
-// on the replications together: the last trial's mean cost below 6 (about
-// two standard errors of a 4-replication mean above the 36-replication
-// mean) and below 1/8 of the first trial's, every replication in bounds in
-// its last trial, and at least 80% of the last 10 trials in bounds.
+// Measured with these 4 seeds: trial 50 mean cost 4.08 (instance-based)
+// and 2.33 (case-based) against about 51 at trial 1; 0.975 of the last 10
+// trials in bounds for both. Over 36 replications: 4.23 +- 0.31 and
+// 2.83 +- 0.25 (mean +- se; sd 1.87 and 1.53), every replication in bounds
+// at trial 50, 0.978 and 0.992 of the last 10 trials in bounds. Single
+// replications relapse now and then (a failed trial among the last ten),
+// so the assertions are on the replications together: the last trial's
+// mean cost below 6 (about two standard errors of a 4-replication mean
+// above the 36-replication mean) and below 1/8 of the first trial's, every
+// replication in bounds in its last trial, and at least 80% of the last 10
+// trials in bounds.
 #include <boost/test/unit_test.hpp>
 #include <cstdio>
 #include <cstdlib>

@@ -1,0 +1,188 @@
+#include "lib/memory_agents.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "agents/sarsa_agent.h"
+
+namespace po = boost::program_options;
+
+namespace rli {
+
+namespace {
+
+// A string option converted into `field` by `parse` when po::notify runs.
+template <class T, class Parse, class Show>
+po::typed_value<std::string>* choice(T& field, Parse parse, Show show, const std::string& option) {
+  return po::value<std::string>()->default_value(show(field))->notifier(
+      [&field, parse, option](const std::string& s) { field = parse(s, option); });
+}
+
+std::string placement_to_string(ActionPlacement a) { return a == ActionPlacement::midpoints ? "midpoints" : "endpoints"; }
+
+ActionPlacement parse_placement(const std::string& s, const std::string& option) {
+  if (s == "midpoints") return ActionPlacement::midpoints;
+  if (s == "endpoints") return ActionPlacement::endpoints;
+  throw std::invalid_argument(option + " = '" + s + "' is not accepted; accepted: endpoints, midpoints");
+}
+
+// Shortest faithful text for defaults in --help (0.06, not 0.059999...).
+std::string show_double(double v) {
+  std::ostringstream o;
+  o.precision(15);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<double> parse_metric(const std::string& text) {
+  std::vector<double> m;
+  if (text.empty() || text == "identity") return m;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && item[used] == ' ') ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw std::invalid_argument("case.metric: '" + item +
+                                  "' is not accepted; accepted: the matrix M row by row as comma-separated numbers "
+                                  "(e.g. 1,1,-1.75,1.75), or identity");
+    m.push_back(v);
+  }
+  return m;
+}
+
+std::string metric_to_string(const std::vector<double>& m) {
+  if (m.empty()) return "identity";
+  std::string s;
+  for (double v : m) {
+    if (!s.empty()) s += ',';
+    s += show_double(v);
+  }
+  return s;
+}
+
+void add_instance_based_options(po::options_description& options, InstanceBasedParameters& p) {
+  po::options_description g("Instance-based approximator, section 3.3.3 and Table 2 [instance]");
+  g.add_options()
+      ("instance.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, show_double(p.tau_d)),
+       "density threshold: a case is added at the visited state-action point when its nearest case is farther "
+       "than tau_d (> 0; Table 2: 0.06)")
+      ("instance.tau_k", po::value(&p.tau_k)->default_value(p.tau_k, show_double(p.tau_k)),
+       "smoothing parameter: the cases within tau_k are the neighbours (eq. 13) and tau_k is the kernel's width "
+       "(> 0; Table 2: 0.06)")
+      ("instance.kernel", choice(p.kernel, parse_kernel_form, [](KernelForm k) { return to_string(k); }, "instance.kernel"),
+       "exp_d2_tau2: K(d) = exp(-d^2/tau_k^2) (section 3.3.3) | exp_d2_tau: K(d) = exp(-d^2/tau_k) (Table 2)")
+      ("instance.threshold",
+       choice(p.threshold, parse_threshold_mode, [](ThresholdMode t) { return to_string(t); }, "instance.threshold"),
+       "distance: neighbours d <= tau_k, a new case when d_min > tau_d | squared: the same with d^2 in place of d")
+      ("instance.scaling",
+       choice(p.scaling, parse_distance_scaling, [](DistanceScaling d) { return to_string(d); }, "instance.scaling"),
+       "raw: Euclidean distance on the (skewed) variables | range: each variable divided by its range's half-width")
+      ("instance.wrap_periodic", po::value(&p.wrap_periodic)->default_value(p.wrap_periodic),
+       "true: differences of periodic variables (the pendulum's angle) by the shorter way round")
+      ("instance.initial_value",
+       choice(p.initial_value, parse_new_case_value, [](NewCaseValue v) { return to_string(v); }, "instance.initial_value"),
+       "a new case's Q: zero | estimate (the current estimate at its position, eq. 14)")
+      ("instance.addition",
+       choice(p.addition, parse_case_addition, [](CaseAddition a) { return to_string(a); }, "instance.addition"),
+       "before: a new case is among the neighbours whose traces the visit sets (eq. 16) | after: it starts with no "
+       "trace")
+      ("instance.max_cases", po::value(&p.max_cases)->default_value(p.max_cases),
+       "memory bound (1 to 100000000); once reached no case is added and the refusals are counted")
+      ("instance.search",
+       choice(p.search, parse_neighbour_search, [](NeighbourSearch n) { return to_string(n); }, "instance.search"),
+       "grid: uniform grid over the state variables | brute: scan the whole memory (same results, slower)");
+  options.add(g);
+}
+
+void add_case_based_options(po::options_description& options, CaseBasedParameters& p) {
+  po::options_description g("Case-based approximator, section 3.3.3 and Tables 3, 5 [case]");
+  g.add_options()
+      ("case.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, show_double(p.tau_d)),
+       "density threshold on the state distance d^x: a case is added when the nearest case's d^x > tau_d "
+       "(> 0; Table 3: 0.075; pendulum: 0.05 in the text, 0.06 in Table 5)")
+      ("case.tau_kx", po::value(&p.tau_kx)->default_value(p.tau_kx, show_double(p.tau_kx)),
+       "state smoothing parameter: neighbours d^x <= tau_kx (eq. 17), width of K^x (> 0; Table 3: 0.085; "
+       "Table 5: 0.05)")
+      ("case.tau_ku", po::value(&p.tau_ku)->default_value(p.tau_ku, show_double(p.tau_ku)),
+       "action smoothing parameter: width of K^u (> 0; Tables 3, 5: 0.2)")
+      ("case.rho", po::value(&p.rho)->default_value(p.rho, show_double(p.rho)),
+       "blend between a case's state value and its action values, eq. 18 ([0, 1]; Tables 3, 5: 0.6)")
+      ("case.actions", po::value(&p.actions)->default_value(p.actions),
+       "actions per case (1 to 1000; Tables 3, 5: 6)")
+      ("case.action_placement",
+       choice(p.action_placement, parse_placement, placement_to_string, "case.action_placement"),
+       "endpoints: N actions evenly spaced from a_min to a_max inclusive | midpoints: a_min + (j + 1/2)(a_max - a_min)/N")
+      ("case.action_spacing",
+       choice(p.action_spacing, parse_action_spacing, [](ActionSpacing a) { return to_string(a); }, "case.action_spacing"),
+       "skewed: the case actions evenly spaced in skewed coordinates | raw: evenly spaced in the raw action, then skewed")
+      ("case.metric", po::value<std::string>()->default_value(metric_to_string(p.metric))->notifier(
+           [&p](const std::string& s) { p.metric = parse_metric(s); }),
+       "the matrix M of d^x = sqrt(dx^T M^T M dx), row by row (state x state entries, non-singular; Tables 3, 5: "
+       "1,1,-1.75,1.75) | identity: Euclidean")
+      ("case.kernel", choice(p.kernel, parse_kernel_form, [](KernelForm k) { return to_string(k); }, "case.kernel"),
+       "for K^x and K^u: exp_d2_tau2: exp(-d^2/tau^2) (section 3.3.3, Tables 3, 5) | exp_d2_tau: exp(-d^2/tau)")
+      ("case.threshold",
+       choice(p.threshold, parse_threshold_mode, [](ThresholdMode t) { return to_string(t); }, "case.threshold"),
+       "distance: neighbours d^x <= tau_kx, a new case when d^x_min > tau_d | squared: the same with (d^x)^2")
+      ("case.scaling", choice(p.scaling, parse_distance_scaling, [](DistanceScaling d) { return to_string(d); }, "case.scaling"),
+       "raw: distances on the (skewed) variables | range: each variable divided by its range's half-width first")
+      ("case.wrap_periodic", po::value(&p.wrap_periodic)->default_value(p.wrap_periodic),
+       "true: differences of periodic variables (the pendulum's angle) by the shorter way round")
+      ("case.initial_value",
+       choice(p.initial_value, parse_new_case_value, [](NewCaseValue v) { return to_string(v); }, "case.initial_value"),
+       "a new case's values: zero | estimate (Q_i and Q_ij such that the case alone predicts the current estimate)")
+      ("case.addition", choice(p.addition, parse_case_addition, [](CaseAddition a) { return to_string(a); }, "case.addition"),
+       "before: a new case is among the neighbours whose traces the visit sets (eqs. 22, 23) | after: no trace")
+      ("case.action_trace",
+       choice(p.action_trace, parse_action_trace, [](ActionTrace a) { return to_string(a); }, "case.action_trace"),
+       "printed: e_ij = rho K^u/sum K^u (eq. 23 as printed) | gradient: times the case's K^x/sum K^x (eqs. 18-19)")
+      ("case.max_cases", po::value(&p.max_cases)->default_value(p.max_cases),
+       "memory bound (1 to 100000000); once reached no case is added and the refusals are counted")
+      ("case.search", choice(p.search, parse_neighbour_search, [](NeighbourSearch n) { return to_string(n); }, "case.search"),
+       "grid: uniform grid over the state variables | brute: scan the whole memory (same results, slower)");
+  options.add(g);
+}
+
+void finish_instance_based_options(const InstanceBasedParameters& p) { p.validate(); }
+void finish_case_based_options(const CaseBasedParameters& p) { p.validate(); }
+void finish_memory_options(const InstanceBasedParameters& instance, const CaseBasedParameters& case_based) {
+  finish_instance_based_options(instance);
+  finish_case_based_options(case_based);
+}
+
+BuiltAgent make_instance_based_agent(const AgentContext& context, const InstanceBasedParameters& p) {
+  InstanceBased approximator(p, context.skewed_ranges(), context.state_size, context.skewed_candidates());
+  return make_sarsa_agent(context, std::move(approximator));
+}
+
+BuiltAgent make_case_based_agent(const AgentContext& context, const CaseBasedParameters& p) {
+  CaseBased approximator(p, context.skewed_ranges(), context.state_size, context.skewed_candidates(),
+                         context.skewing[context.state_size]);
+  return make_sarsa_agent(context, std::move(approximator));
+}
+
+std::size_t cases_refused(const Agent& agent) {
+  if (const auto* a = dynamic_cast<const SarsaAgent<InstanceBased>*>(&agent)) return a->approximator().cases_refused();
+  if (const auto* a = dynamic_cast<const SarsaAgent<CaseBased>*>(&agent)) return a->approximator().cases_refused();
+  return 0;
+}
+
+bool memory_full(const Agent& agent) {
+  if (const auto* a = dynamic_cast<const SarsaAgent<InstanceBased>*>(&agent)) return a->approximator().memory_full();
+  if (const auto* a = dynamic_cast<const SarsaAgent<CaseBased>*>(&agent)) return a->approximator().memory_full();
+  return false;
+}
+
+}  // namespace rli

@@ -1,0 +1,135 @@
+#define BOOST_TEST_MODULE memory_agents
+#include <boost/test/unit_test.hpp>
+#include <string>
+#include <vector>
+
+#include "agents/candidate_actions.h"
+#include "environments/double_integrator.h"
+#include "lib/memory_agents.h"
+#include "rlinterface/simulation.h"
+
+namespace po = boost::program_options;
+
+namespace {
+
+struct Parsed {
+  rli::InstanceBasedParameters instance;
+  rli::CaseBasedParameters case_based;
+};
+
+// Parses `args` as a command line into fresh parameter structs.
+Parsed parse(std::vector<std::string> args) {
+  Parsed p;
+  po::options_description all;
+  rli::add_instance_based_options(all, p.instance);
+  rli::add_case_based_options(all, p.case_based);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).run(), vm);
+  po::notify(vm);
+  rli::finish_memory_options(p.instance, p.case_based);
+  return p;
+}
+
+rli::AgentContext context() {
+  rli::AgentContext c;
+  rli::DoubleIntegratorParameters d;
+  c.ranges = {rli::DoubleIntegrator::state_variable(0, d), rli::DoubleIntegrator::state_variable(1, d),
+              rli::DoubleIntegrator::action_variable(d)};
+  c.state_size = 2;
+  const auto r = c.ranges;
+  c.skewing = rli::Skewing({rli::SkewingFunction::root(3.0, r[0]), rli::SkewingFunction::root(2.0, r[1]),
+                            rli::SkewingFunction::root(2.0, r[2])});
+  c.candidates = rli::candidate_actions(25, -1.0, 1.0, rli::ActionPlacement::midpoints);
+  c.random = rli::Random(1, 2);
+  return c;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(defaults_are_the_papers) {
+  const Parsed p = parse({});
+  BOOST_TEST(p.instance.tau_d == 0.06);
+  BOOST_TEST(p.instance.tau_k == 0.06);
+  BOOST_TEST((p.instance.kernel == rli::KernelForm::exp_d2_tau2));
+  BOOST_TEST((p.instance.threshold == rli::ThresholdMode::distance));
+  BOOST_TEST(p.case_based.tau_d == 0.075);
+  BOOST_TEST(p.case_based.tau_kx == 0.085);
+  BOOST_TEST(p.case_based.tau_ku == 0.2);
+  BOOST_TEST(p.case_based.rho == 0.6);
+  BOOST_TEST(p.case_based.actions == 6);
+  BOOST_TEST((p.case_based.metric == std::vector<double>{1.0, 1.0, -1.75, 1.75}));
+  BOOST_TEST((p.case_based.action_trace == rli::ActionTrace::printed));
+}
+
+BOOST_AUTO_TEST_CASE(options_set_the_fields) {
+  const Parsed p = parse({"--instance.tau_d=0.05", "--instance.kernel=exp_d2_tau", "--instance.threshold=squared",
+                          "--instance.scaling=range", "--instance.wrap_periodic=true",
+                          "--instance.initial_value=estimate", "--instance.addition=after", "--instance.max_cases=7",
+                          "--instance.search=brute", "--case.tau_kx=0.05", "--case.metric=identity",
+                          "--case.action_trace=gradient", "--case.action_placement=midpoints",
+                          "--case.action_spacing=raw", "--case.actions=4", "--case.rho=0.25"});
+  BOOST_TEST(p.instance.tau_d == 0.05);
+  BOOST_TEST((p.instance.kernel == rli::KernelForm::exp_d2_tau));
+  BOOST_TEST((p.instance.threshold == rli::ThresholdMode::squared));
+  BOOST_TEST((p.instance.scaling == rli::DistanceScaling::range));
+  BOOST_TEST(p.instance.wrap_periodic);
+  BOOST_TEST((p.instance.initial_value == rli::NewCaseValue::estimate));
+  BOOST_TEST((p.instance.addition == rli::CaseAddition::after));
+  BOOST_TEST(p.instance.max_cases == 7u);
+  BOOST_TEST((p.instance.search == rli::NeighbourSearch::brute));
+  BOOST_TEST(p.case_based.tau_kx == 0.05);
+  BOOST_TEST(p.case_based.metric.empty());
+  BOOST_TEST((p.case_based.action_trace == rli::ActionTrace::gradient));
+  BOOST_TEST((p.case_based.action_placement == rli::ActionPlacement::midpoints));
+  BOOST_TEST((p.case_based.action_spacing == rli::ActionSpacing::raw));
+  BOOST_TEST(p.case_based.actions == 4);
+  BOOST_TEST(p.case_based.rho == 0.25);
+  BOOST_TEST((parse({"--case.metric=2,0,0,0.5"}).case_based.metric == std::vector<double>{2.0, 0.0, 0.0, 0.5}));
+}
+
+BOOST_AUTO_TEST_CASE(bad_values_name_the_option) {
+  auto message = [](std::vector<std::string> args) -> std::string {
+    try {
+      parse(std::move(args));
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  BOOST_TEST(message({"--instance.kernel=gauss"}).find("instance.kernel") != std::string::npos);
+  BOOST_TEST(message({"--case.threshold=sq"}).find("case.threshold") != std::string::npos);
+  BOOST_TEST(message({"--instance.tau_k=0"}).find("instance.tau_k") != std::string::npos);
+  BOOST_TEST(message({"--case.rho=1.5"}).find("case.rho") != std::string::npos);
+  BOOST_TEST(message({"--case.actions=0"}).find("case.actions") != std::string::npos);
+  BOOST_TEST(message({"--case.metric=1,x"}).find("case.metric") != std::string::npos);
+  BOOST_TEST(message({"--instance.max_cases=0"}).find("instance.max_cases") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(agents_are_built_and_run) {
+  class Sim final : public rli::Simulation {};
+  const auto c = context();
+  rli::CaseBasedParameters cp;
+  cp.action_spacing = rli::ActionSpacing::raw;
+  for (int which = 0; which < 2; ++which) {
+    rli::BuiltAgent built = which == 0 ? rli::make_instance_based_agent(c, rli::InstanceBasedParameters{})
+                                       : rli::make_case_based_agent(c, cp);
+    rli::DoubleIntegrator env;
+    Sim sim;
+    sim.init(*built.agent, env);
+    sim.trials(3, 200);
+    BOOST_TEST(built.num_cases() > 0u);
+    BOOST_TEST(rli::cases_refused(*built.agent) == 0u);
+    BOOST_TEST(!rli::memory_full(*built.agent));
+  }
+  // A bounded memory reports its refusals.
+  rli::InstanceBasedParameters small;
+  small.max_cases = 2;
+  rli::BuiltAgent built = rli::make_instance_based_agent(c, small);
+  rli::DoubleIntegrator env;
+  Sim sim;
+  sim.init(*built.agent, env);
+  sim.trials(3, 200);
+  BOOST_TEST(built.num_cases() == 2u);
+  BOOST_TEST(rli::memory_full(*built.agent));
+  BOOST_TEST(rli::cases_refused(*built.agent) > 0u);
+}
