@@ -1,6 +1,7 @@
 #include "lib/config.h"
 
 #include <boost/any.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -162,6 +163,9 @@ std::string any_to_string(const boost::any& v) {
 }
 
 void parse_file(const std::string& path, const po::options_description& options, po::variables_map& vm) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw cli::UsageError("config file '" + path + "' is a folder; accepted: an INI file");
   std::ifstream in(path);
   if (!in) throw cli::UsageError("cannot read config file '" + path + "'");
   try {
