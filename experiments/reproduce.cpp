@@ -101,7 +101,9 @@ int main(int argc, char* argv[]) {
 
     for (std::size_t k = 0; k < plan.size(); ++k) {
       const auto& c = plan[k];
-      rli::ProgressLine progress("[" + std::to_string(k + 1) + "/" + std::to_string(plan.size()) + "] " + c.id());
+      std::string label = std::to_string(k + 1);  // appended, not prepended: GCC 12 -Wrestrict false positive
+      label.append("/").append(std::to_string(plan.size())).append("] ").append(c.id());
+      rli::ProgressLine progress(std::string("[").append(label));
       rli::RunOptions run_options;
       run_options.progress = [&](const rli::Progress& p) { progress(p); };
       run_options.stop = &interrupt.flag();
