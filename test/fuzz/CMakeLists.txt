@@ -1,0 +1,12 @@
+# The fuzz targets (test/fuzz/run.sh): the project built with clang's
+# coverage instrumentation and ASan + UBSan, plus one executable per target.
+#   cmake -S test/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14
+cmake_minimum_required(VERSION 3.20)
+project(rli_fuzz LANGUAGES CXX)
+set(BUILD_TESTING OFF)
+set(CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS} -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. rli EXCLUDE_FROM_ALL)
+
+add_executable(fuzz_config fuzz_config.cpp)
+target_link_libraries(fuzz_config PRIVATE experiments_lib rli_options)
+target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,address,undefined)
