@@ -3,11 +3,13 @@
 // paper's configurations, agree bit for bit on every trial's cost and steps,
 // for both environments and both skewings, over a few replications. The
 // fast agent built here also matches the runner's (run_replication), so
-// the comparison is about the agent the experiments use.
+// the comparison is about the agent the experiments use. The same for the
+// instance-based and case-based approximators when they are built.
 #define BOOST_TEST_MODULE naive_equivalence
 #include <boost/test/unit_test.hpp>
 
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -68,7 +70,65 @@ void check_cmac(const std::string& environment, const std::string& skewing) {
   }
 }
 
+#ifdef RLI_BENCH_MEMORY
+// The memory-based approximators: the grid search and the one-step search
+// that finds the state's neighbours once against a scan of the whole memory
+// and value() per candidate (bench::NaiveMemory).
+template <class MakeFast, class MakeNaive>
+void check_memory(const std::string& environment, const std::string& approximator, const std::string& skewing,
+                  MakeFast make_fast, MakeNaive make_naive) {
+  const std::string file = config_dir() + "/" + environment + "_" + approximator + ".ini";
+  if (!std::filesystem::exists(file)) {
+    BOOST_TEST_MESSAGE("skipped: no " << file);
+    return;
+  }
+  const ExperimentConfig c = load(environment, approximator, skewing);
+  for (int r = 0; r < kReplications; ++r) {
+    const AgentContext ctx = make_agent_context(c, static_cast<std::uint64_t>(r));
+    auto fast = bench::make_sarsa(ctx, make_fast(c, ctx));
+    auto naive = bench::make_sarsa(ctx, make_naive(c, ctx));
+    const auto f = bench::run_trials(c, *fast, c.trials);
+    const auto n = bench::run_trials(c, *naive, c.trials);
+    const std::string what = c.id() + ", replication " + std::to_string(r);
+    check_same(f, n, what);
+    BOOST_TEST(fast->num_cases() == naive->num_cases(), what);
+    const auto& vf = fast->approximator().values();
+    const auto& vn = naive->approximator().values();
+    BOOST_TEST_REQUIRE(vf.size() == vn.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < vf.size(); ++i) differing += same_bits(vf[i], vn[i]) ? 0 : 1;
+    BOOST_TEST(differing == 0u, what << ": " << differing << " case values differ");
+    const ReplicationResult run = run_replication(c, r);
+    BOOST_TEST_REQUIRE(run.trials.size() == f.size());
+    for (std::size_t t = 0; t < f.size(); ++t) {
+      BOOST_TEST(run.trials[t].steps == f[t].steps);
+      BOOST_TEST(same_bits(run.trials[t].cost, f[t].cost));
+    }
+  }
+}
+
+void check_instance_based(const std::string& environment, const std::string& skewing) {
+  check_memory(environment, "instance_based", skewing, bench::make_instance_based, bench::make_naive_instance_based);
+}
+void check_case_based(const std::string& environment, const std::string& skewing) {
+  check_memory(environment, "case_based", skewing, bench::make_case_based, bench::make_naive_case_based);
+}
+#endif
+
 }  // namespace
+
+#ifdef RLI_BENCH_MEMORY
+BOOST_AUTO_TEST_CASE(instance_based_double_integrator_uniform) { check_instance_based("double_integrator", "uniform"); }
+BOOST_AUTO_TEST_CASE(instance_based_double_integrator_nonuniform) {
+  check_instance_based("double_integrator", "nonuniform");
+}
+BOOST_AUTO_TEST_CASE(instance_based_pendulum_uniform) { check_instance_based("pendulum", "uniform"); }
+BOOST_AUTO_TEST_CASE(instance_based_pendulum_nonuniform) { check_instance_based("pendulum", "nonuniform"); }
+BOOST_AUTO_TEST_CASE(case_based_double_integrator_uniform) { check_case_based("double_integrator", "uniform"); }
+BOOST_AUTO_TEST_CASE(case_based_double_integrator_nonuniform) { check_case_based("double_integrator", "nonuniform"); }
+BOOST_AUTO_TEST_CASE(case_based_pendulum_uniform) { check_case_based("pendulum", "uniform"); }
+BOOST_AUTO_TEST_CASE(case_based_pendulum_nonuniform) { check_case_based("pendulum", "nonuniform"); }
+#endif
 
 BOOST_AUTO_TEST_CASE(cmac_double_integrator_uniform) { check_cmac("double_integrator", "uniform"); }
 BOOST_AUTO_TEST_CASE(cmac_double_integrator_nonuniform) { check_cmac("double_integrator", "nonuniform"); }

@@ -184,7 +184,24 @@ const Entry kEntries[] = {
 };
 
 // Loads an entry's configuration, or explains why it is not available.
-bool load_entry(const Entry& e, const std::vector<std::string>& extra, rli::ExperimentConfig& c, std::string& why) {
+// With `provisional`, a memory-based entry whose configuration file does not
+// exist yet is measured with the environment's CMAC file (environment and
+// SARSA settings) and the approximator's default parameters; *provisional
+// tells whether that happened.
+bool load_entry(const Entry& e, const std::vector<std::string>& extra, rli::ExperimentConfig& c, std::string& why,
+                bool provisional = false, bool* was_provisional = nullptr) {
+  if (was_provisional != nullptr) *was_provisional = false;
+  const std::string approximator = e.approximator;
+  if (provisional && !std::filesystem::exists(e.file()) &&
+      (approximator == "instance_based" || approximator == "case_based")) {
+#ifdef RLI_BENCH_MEMORY
+    Entry cmac{e.environment, "cmac", e.skewing};
+    if (!load_entry(cmac, extra, c, why)) return false;
+    c.approximator = approximator;
+    if (was_provisional != nullptr) *was_provisional = true;
+    return true;
+#endif
+  }
   if (!std::filesystem::exists(e.file())) {
     why = "no configuration file " + e.file();
     return false;
@@ -233,6 +250,7 @@ struct Measurement {
   double ns_per_step = 0.0;
   std::int64_t steps_timed = 0;  // decision steps per repetition
   std::size_t cases = 0;         // memory size after the warm-up
+  bool provisional = false;      // no configuration file: default parameters
   double value_ns = 0.0, search_ns = 0.0, update_ns = 0.0;
   int warmup = 0, timed = 0, repeats = 0;
 };
@@ -339,6 +357,7 @@ json to_json(const Measurement& m) {
           {"ns_per_decision_step", m.ns_per_step},
           {"steps_per_repetition", m.steps_timed},
           {"cases_after_warmup", m.cases},
+          {"provisional_parameters", m.provisional},
           {"value_ns", m.value_ns},
           {"search_ns", m.search_ns},
           {"update_ns", m.update_ns},
@@ -422,13 +441,15 @@ int run(const Options& o) {
     if (!o.only.empty() && e.id().find(o.only) == std::string::npos) continue;
     rli::ExperimentConfig c;
     std::string why;
-    if (!load_entry(e, extra, c, why)) {
+    bool provisional = false;
+    if (!load_entry(e, extra, c, why, true, &provisional)) {
       unavailable.push_back(e.id());
       unavailable_json.push_back({{"id", e.id()}, {"reason", why}});
       continue;
     }
     const bool known = rli::bench::for_each_variant(c, [&](const std::string& variant, auto make) {
       results.push_back(measure(c, variant, make, o));
+      results.back().provisional = provisional;
       const Measurement& m = results.back();
       std::fprintf(stderr, "  %-40s %-5s %12.0f steps/s\n", m.id.c_str(), m.variant.c_str(), m.steps_per_second);
     });
@@ -444,7 +465,7 @@ int run(const Options& o) {
   json ratios = json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
     const Measurement& m = results[i];
-    std::printf("%-40s %-6s %12.0f %10.1f %10.1f %11.1f %11.1f %8zu\n", m.id.c_str(), m.variant.c_str(),
+    std::printf("%-40s %-6s %12.0f %10.1f %10.1f %11.1f %11.1f %8zu\n", (m.id + (m.provisional ? " *" : "")).c_str(), m.variant.c_str(),
                 m.steps_per_second, m.ns_per_step, m.value_ns, m.search_ns, m.update_ns, m.cases);
     if (m.variant == "naive" && i > 0 && results[i - 1].id == m.id && results[i - 1].variant == "fast") {
       const Measurement& f = results[i - 1];
@@ -464,6 +485,9 @@ int run(const Options& o) {
   }
   std::printf("(speedup = naive time / fast time; value = one Q evaluation, search = one one-step search over all\n"
               " candidates, update = visit + update of one step; cases = memory size after the warm-up)\n");
+  if (std::any_of(results.begin(), results.end(), [](const Measurement& m) { return m.provisional; }))
+    std::printf("* no configuration file yet: the environment's CMAC file (SARSA settings) and the approximator's\n"
+                "  default parameters (Tables 2, 3)\n");
   if (!unavailable.empty()) {
     std::printf("not measured (not available in this build):");
     for (const auto& u : unavailable) std::printf(" %s", u.c_str());

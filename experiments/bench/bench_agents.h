@@ -21,7 +21,57 @@
 #include "rlinterface/environment.h"
 #include "rlinterface/simulation.h"
 
+#if __has_include("agents/instance_based.h") && __has_include("agents/case_based.h")
+#define RLI_BENCH_MEMORY 1
+#include "agents/case_based.h"
+#include "agents/instance_based.h"
+#endif
+
 namespace rli::bench {
+
+#ifdef RLI_BENCH_MEMORY
+// The naive memory-based approximator: built with the brute-force neighbour
+// search (a scan of the whole memory) and evaluating every candidate action
+// on its own (evaluate_candidates_naive: value() per candidate).
+template <class M>
+class NaiveMemory : public M {
+ public:
+  using M::M;
+  void evaluate_candidates(const double* state, double* q) const { M::evaluate_candidates_naive(state, q); }
+};
+
+// The configuration's memory-based parameters once ExperimentConfig has
+// them (lib/config.h), else the approximators' defaults (Tables 2 and 3).
+template <class Config>
+InstanceBasedParameters instance_parameters(const Config& c) {
+  if constexpr (requires { c.instance; }) return c.instance;
+  else return InstanceBasedParameters{};
+}
+template <class Config>
+CaseBasedParameters case_parameters(const Config& c) {
+  if constexpr (requires { c.case_based; }) return c.case_based;
+  else return CaseBasedParameters{};
+}
+
+inline InstanceBased make_instance_based(const ExperimentConfig& c, const AgentContext& ctx) {
+  return InstanceBased(instance_parameters(c), ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates());
+}
+inline NaiveMemory<InstanceBased> make_naive_instance_based(const ExperimentConfig& c, const AgentContext& ctx) {
+  InstanceBasedParameters p = instance_parameters(c);
+  p.search = NeighbourSearch::brute;
+  return NaiveMemory<InstanceBased>(p, ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates());
+}
+inline CaseBased make_case_based(const ExperimentConfig& c, const AgentContext& ctx) {
+  return CaseBased(case_parameters(c), ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates(),
+                   ctx.skewing[ctx.state_size]);
+}
+inline NaiveMemory<CaseBased> make_naive_case_based(const ExperimentConfig& c, const AgentContext& ctx) {
+  CaseBasedParameters p = case_parameters(c);
+  p.search = NeighbourSearch::brute;
+  return NaiveMemory<CaseBased>(p, ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates(),
+                                ctx.skewing[ctx.state_size]);
+}
+#endif
 
 template <class A>
 std::unique_ptr<SarsaAgent<A>> make_sarsa(const AgentContext& ctx, A approximator) {
@@ -47,6 +97,18 @@ bool for_each_variant(const ExperimentConfig& c, F&& f) {
     f(std::string("naive"), [&c](const AgentContext& ctx) { return make_naive_cmac(c, ctx); });
     return true;
   }
+#ifdef RLI_BENCH_MEMORY
+  if (c.approximator == "instance_based") {
+    f(std::string("fast"), [&c](const AgentContext& ctx) { return make_instance_based(c, ctx); });
+    f(std::string("naive"), [&c](const AgentContext& ctx) { return make_naive_instance_based(c, ctx); });
+    return true;
+  }
+  if (c.approximator == "case_based") {
+    f(std::string("fast"), [&c](const AgentContext& ctx) { return make_case_based(c, ctx); });
+    f(std::string("naive"), [&c](const AgentContext& ctx) { return make_naive_case_based(c, ctx); });
+    return true;
+  }
+#endif
   return false;
 }
 
