@@ -30,7 +30,8 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
                              std::size_t state_size, std::vector<double> candidates)
     : parameters_(parameters), ranges_(std::move(ranges)), state_size_(state_size), dims_(ranges_.size()) {
   parameters_.validate();
-  if (state_size_ >= dims_) throw std::invalid_argument("instance-based: the point needs at least one action variable");
+  if (state_size_ < 1 || state_size_ >= dims_)
+    throw std::invalid_argument("instance-based: the point needs at least one state and one action variable");
   if (dims_ > NeighbourGrid::kMaxDimensions)
     throw std::invalid_argument("instance-based: at most " + std::to_string(NeighbourGrid::kMaxDimensions) +
                                 " variables");

@@ -89,7 +89,7 @@ void add_instance_based_options(po::options_description& options, InstanceBasedP
       ("instance.scaling",
        choice(p.scaling, parse_distance_scaling, [](DistanceScaling d) { return to_string(d); }, "instance.scaling"),
        "raw: Euclidean distance on the (skewed) variables | range: each variable divided by its range's half-width")
-      ("instance.wrap_periodic", po::value(&p.wrap_periodic)->default_value(p.wrap_periodic),
+      ("instance.wrap_periodic", po::value(&p.wrap_periodic)->default_value(p.wrap_periodic, p.wrap_periodic ? "true" : "false"),
        "true: differences of periodic variables (the pendulum's angle) by the shorter way round")
       ("instance.initial_value",
        choice(p.initial_value, parse_new_case_value, [](NewCaseValue v) { return to_string(v); }, "instance.initial_value"),
@@ -138,7 +138,7 @@ void add_case_based_options(po::options_description& options, CaseBasedParameter
        "distance: neighbours d^x <= tau_kx, a new case when d^x_min > tau_d | squared: the same with (d^x)^2")
       ("case.scaling", choice(p.scaling, parse_distance_scaling, [](DistanceScaling d) { return to_string(d); }, "case.scaling"),
        "raw: distances on the (skewed) variables | range: each variable divided by its range's half-width first")
-      ("case.wrap_periodic", po::value(&p.wrap_periodic)->default_value(p.wrap_periodic),
+      ("case.wrap_periodic", po::value(&p.wrap_periodic)->default_value(p.wrap_periodic, p.wrap_periodic ? "true" : "false"),
        "true: differences of periodic variables (the pendulum's angle) by the shorter way round")
       ("case.initial_value",
        choice(p.initial_value, parse_new_case_value, [](NewCaseValue v) { return to_string(v); }, "case.initial_value"),
