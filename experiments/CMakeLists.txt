@@ -30,7 +30,8 @@ target_compile_definitions(experiments_lib PUBLIC RLI_CONFIG_DIR="${RLI_CONFIG_D
 add_executable(lqr lqr.cpp)
 target_link_libraries(lqr PRIVATE experiments_lib)
 
-foreach(main double_integrator_cmac pendulum_cmac reproduce)
+foreach(main double_integrator_cmac pendulum_cmac double_integrator_instance_based
+    double_integrator_case_based pendulum_case_based pendulum_instance_based reproduce)
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE experiments_lib)
 endforeach()

@@ -6,6 +6,7 @@
 
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -93,7 +94,10 @@ int main(int argc, char* argv[]) {
       if (e.skewing != nullptr) overrides.insert(overrides.end(), {"--skewing", e.skewing});
       if (quick) overrides.insert(overrides.end(), {"--trials", "10", "--report_trial", "10"});
       rli::ExperimentConfig c = rli::config_from_file(rli::config_dir() + "/" + e.config(), overrides);
-      if (c.approximator == "lqr") c.trials = 1;
+      if (c.approximator == "lqr") {  // one trial: it does not learn
+        c.trials = 1;
+        c.report_trial = 1;
+      }
       if (c.id() != e.id()) throw std::runtime_error(e.config() + " configures " + c.id() + ", expected " + e.id());
       plan.push_back(std::move(c));
     }
@@ -117,9 +121,10 @@ int main(int argc, char* argv[]) {
       rli::write_trials_csv(dir / csv, c, run);
       configurations.push_back(rli::summary_entry(c, run, csv));
       const auto& last = configurations.back();
+      auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
       std::printf("%-40s trial %3d: cost %10.4f (se %.4f)  steps %6.1f  all in bounds from %s%s\n", c.id().c_str(),
-                  last["report_trial"].get<int>(), last["cost"]["mean"].get<double>(), last["cost"]["se"].get<double>(),
-                  last["steps"]["mean"].get<double>(),
+                  last["report_trial"].get<int>(), number(last["cost"]["mean"]), number(last["cost"]["se"]),
+                  number(last["steps"]["mean"]),
                   last["first_all_in_bounds_trial"].is_null()
                       ? "never"
                       : std::to_string(last["first_all_in_bounds_trial"].get<int>()).c_str(),

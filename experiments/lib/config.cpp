@@ -48,7 +48,8 @@ void ExperimentConfig::validate() const {
     sarsa.validate();
     double_integrator.validate();
     pendulum.validate();
-    // MEMORY: instance.validate(); case_based.validate();
+    instance.validate();
+    case_based.validate();
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(e.what());
   }
@@ -143,7 +144,8 @@ po::options_description experiment_options(ExperimentConfig& c) {
 
   po::options_description all;
   all.add(general).add(sarsa).add(di).add(pe).add(cm);
-  // MEMORY: add_instance_based_options(all, c.instance); add_case_based_options(all, c.case_based);
+  add_instance_based_options(all, c.instance);
+  add_case_based_options(all, c.case_based);
   return all;
 }
 
@@ -177,7 +179,11 @@ void parse_file(const std::string& path, const po::options_description& options,
 
 void finish(po::variables_map& vm, ExperimentConfig& c) {
   po::notify(vm);
-  // MEMORY: finish_memory_options(c.instance, c.case_based);
+  try {
+    finish_memory_options(c.instance, c.case_based);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
   c.effective.clear();
   for (const auto& [name, value] : vm) c.effective[name] = any_to_string(value.value());
   c.validate();

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-// MEMORY: #include "lib/memory_agents.h"
+#include "lib/memory_agents.h"
 #include "agents/sarsa_agent.h"
 #include "environments/double_integrator.h"
 #include "environments/pendulum.h"
@@ -45,8 +45,8 @@ struct ExperimentConfig {
   std::size_t cmac_memory_size = 0;
   bool cmac_wrap_periodic = false;
 
-  // MEMORY: InstanceBasedParameters instance;
-  // MEMORY: CaseBasedParameters case_based;
+  InstanceBasedParameters instance;
+  CaseBasedParameters case_based;
 
   // Every option's effective value as text, for the record of the run.
   std::map<std::string, std::string> effective;

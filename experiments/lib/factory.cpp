@@ -107,8 +107,8 @@ BuiltAgent make_agent(const ExperimentConfig& c, std::uint64_t replication) {
     Cmac cmac(make_cmac_parameters(c), ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates());
     return make_sarsa_agent(ctx, std::move(cmac));
   }
-  // MEMORY: if (c.approximator == "instance_based") return make_instance_based_agent(ctx, c.instance);
-  // MEMORY: if (c.approximator == "case_based") return make_case_based_agent(ctx, c.case_based);
+  if (c.approximator == "instance_based") return make_instance_based_agent(ctx, c.instance);
+  if (c.approximator == "case_based") return make_case_based_agent(ctx, c.case_based);
   throw cli::UsageError("approximator = " + c.approximator + " is not available");
 }
 

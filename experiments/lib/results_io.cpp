@@ -60,17 +60,24 @@ nlohmann::json summary_entry(const ExperimentConfig& c, const RunResult& run, co
     steps.push_back(rep.trials[static_cast<std::size_t>(report - 1)].steps);
     max_cases = std::max(max_cases, rep.trials[static_cast<std::size_t>(report - 1)].cases);
   }
-  // First trial at which every replication stayed in bounds for the whole trial.
+  // First trial at which every replication stayed in bounds for the whole
+  // trial, counted from the first trial in which some replication failed
+  // (before it the pendulum merely hangs near the bottom); 1 if none failed.
   nlohmann::json first_all = nullptr;
   if (diverged == 0 && unfinished == 0) {
-    for (int t = 0; t < c.trials; ++t) {
-      bool all = true;
-      for (const auto& rep : run.replications) all = all && rep.trials[static_cast<std::size_t>(t)].in_bounds;
-      if (all) {
+    auto all_in = [&](int t) {
+      for (const auto& rep : run.replications)
+        if (!rep.trials[static_cast<std::size_t>(t)].in_bounds) return false;
+      return true;
+    };
+    int start = 0;
+    while (start < c.trials && all_in(start)) ++start;
+    if (start == c.trials) first_all = 1;
+    for (int t = start; t < c.trials; ++t)
+      if (all_in(t)) {
         first_all = t + 1;
         break;
       }
-    }
   }
   nlohmann::json e;
   e["id"] = c.id();

@@ -44,9 +44,14 @@ bool all_in_bounds(const TrialPoint& p, std::size_t replications) {
 }  // namespace
 
 std::optional<int> first_all_in_bounds(std::span<const TrialPoint> curve, std::size_t replications) {
-  for (const TrialPoint& p : curve) {
-    if (all_in_bounds(p, replications)) return p.trial;
-  }
+  // Counted from the first trial in which some replication failed: the
+  // trials before it (the pendulum still hanging near the bottom) are not
+  // the agent's achievement. With no failure at all it is trial 1.
+  std::size_t start = 0;
+  while (start < curve.size() && all_in_bounds(curve[start], replications)) ++start;
+  if (start == curve.size()) return curve.empty() ? std::nullopt : std::optional<int>(curve.front().trial);
+  for (std::size_t i = start; i < curve.size(); ++i)
+    if (all_in_bounds(curve[i], replications)) return curve[i].trial;
   return std::nullopt;
 }
 

@@ -28,7 +28,9 @@ std::vector<TrialPoint> learning_curve(std::span<const TrialRow> rows);
 std::size_t replication_count(std::span<const TrialRow> rows);
 
 // First trial at which every replication (all `replications` of them have a
-// row for the trial) stays in bounds for the whole trial; nullopt if never.
+// row for the trial) stays in bounds for the whole trial, counted from the
+// first trial in which some replication failed (trial 1 if none ever did);
+// nullopt if never.
 std::optional<int> first_all_in_bounds(std::span<const TrialPoint> curve, std::size_t replications);
 
 // Last trial at which some replication went out of bounds (or is missing);
