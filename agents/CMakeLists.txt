@@ -1,5 +1,6 @@
 add_library(agents STATIC
   active_traces.h
+  learned_state.h
   approximator.h
   candidate_actions.cpp candidate_actions.h
   cmac.cpp cmac.h

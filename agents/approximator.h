@@ -14,9 +14,13 @@
 //                                      approximator may add a case here
 //   update(step)                       parameters += step * e (step = alpha delta)
 //   num_cases()                        memory size (0 for a CMAC)
+// and optionally (SavableApproximator, for --save-agent / --load-agent)
+//   save(ostream), load(istream)       the learned parameters, exactly
 
 #include <concepts>
 #include <cstddef>
+#include <istream>
+#include <ostream>
 
 namespace rli {
 
@@ -29,6 +33,13 @@ concept StateActionApproximator = requires(A& a, const A& ca, const double* p, d
   a.update(d);
   { ca.num_candidates() } -> std::convertible_to<std::size_t>;
   { ca.num_cases() } -> std::convertible_to<std::size_t>;
+};
+
+template <class A>
+concept SavableApproximator = StateActionApproximator<A> && requires(A& a, const A& ca, std::ostream& os,
+                                                                      std::istream& is) {
+  ca.save(os);
+  a.load(is);
 };
 
 }  // namespace rli

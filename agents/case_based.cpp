@@ -1,5 +1,7 @@
 #include "agents/case_based.h"
 
+#include "agents/learned_state.h"
+
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -240,6 +242,27 @@ std::uint32_t CaseBased::append(const double* z, double q, const double* qa) {
   if (grid_) grid_->insert(z);
   traces_.resize(values_.size());
   return id;
+}
+
+void CaseBased::save(std::ostream& out) const {
+  out << "case_based " << num_cases_ << ' ' << state_size_ << ' ' << actions_ << '\n';
+  learned_state::write_values(out, coords_);
+  learned_state::write_values(out, values_);
+}
+
+void CaseBased::load(std::istream& in) {
+  const auto n = learned_state::read_header(in, "case_based", 3);
+  if (n[1] != state_size_ || n[2] != actions_)
+    throw std::runtime_error("agent file: case-based cases of another state size or number of actions");
+  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than case.max_cases");
+  const auto coords = learned_state::read_values(in, n[0] * state_size_, "the case-based states");
+  const auto values = learned_state::read_values(in, n[0] * stride_, "the case-based values");
+  coords_.clear();
+  values_.clear();
+  num_cases_ = 0;
+  traces_.clear();
+  if (grid_) grid_->clear();
+  for (std::size_t i = 0; i < n[0]; ++i) append(&coords[i * state_size_], values[i * stride_], &values[i * stride_ + 1]);
 }
 
 std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const double> qa) {

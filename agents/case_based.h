@@ -29,6 +29,7 @@
 // d^x: a case is added at visit() when d^x_min > tau_d.
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <span>
 #include <string>
@@ -115,6 +116,10 @@ class CaseBased {
   const double* case_coordinates(std::size_t i) const { return &coords_[i * state_size_]; }
 
   // Values, case after case: Q_i, then Q_i1 .. Q_iN (feature i (N+1) + j).
+  // The cases (agents/learned_state.h); load() replaces the memory.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
+
   std::vector<double>& values() { return values_; }
   const std::vector<double>& values() const { return values_; }
   const ActiveTraces& traces() const { return traces_; }

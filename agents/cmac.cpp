@@ -1,5 +1,7 @@
 #include "agents/cmac.h"
 
+#include "agents/learned_state.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -236,6 +238,20 @@ void Cmac::evaluate_candidates_naive(const double* state, double* q) const {
                 ranges_.size() - state_size_, point.begin() + static_cast<std::ptrdiff_t>(state_size_));
     q[c] = value(point.data());
   }
+}
+
+void Cmac::save(std::ostream& out) const {
+  out << "cmac " << weights_.size() << '\n';
+  learned_state::write_values(out, weights_);
+}
+
+void Cmac::load(std::istream& in) {
+  const auto n = learned_state::read_header(in, "cmac", 1);
+  if (n[0] != weights_.size())
+    throw std::runtime_error("agent file: the CMAC has " + std::to_string(n[0]) + " weights, this configuration " +
+                             std::to_string(weights_.size()));
+  weights_ = learned_state::read_values(in, n[0], "the CMAC weights");
+  traces_.clear();
 }
 
 void Cmac::visit(const double* point, double decay, double cutoff) {

@@ -20,6 +20,7 @@
 // Traces are replacing (eq. 12): e = 1/|F| on the active tiles.
 
 #include <cstdint>
+#include <iosfwd>
 #include <span>
 #include <string>
 #include <vector>
@@ -86,6 +87,10 @@ class Cmac {
   const ActiveTraces& traces() const { return traces_; }
   const CmacParameters& parameters() const { return parameters_; }
   std::size_t num_cases() const { return 0; }  // a CMAC's memory does not grow
+
+  // The learned weights (agents/learned_state.h); load() checks the size.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
 
  private:
   struct Axis {

@@ -1,5 +1,7 @@
 #include "agents/instance_based.h"
 
+#include "agents/learned_state.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -166,6 +168,25 @@ std::uint32_t InstanceBased::append(const double* z, double q) {
   if (grid_) grid_->insert(z);
   traces_.resize(values_.size());
   return id;
+}
+
+void InstanceBased::save(std::ostream& out) const {
+  out << "instance_based " << values_.size() << ' ' << dims_ << '\n';
+  learned_state::write_values(out, coords_);
+  learned_state::write_values(out, values_);
+}
+
+void InstanceBased::load(std::istream& in) {
+  const auto n = learned_state::read_header(in, "instance_based", 2);
+  if (n[1] != dims_) throw std::runtime_error("agent file: instance-based cases of another dimension");
+  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than instance.max_cases");
+  const auto coords = learned_state::read_values(in, n[0] * dims_, "the instance-based cases");
+  const auto values = learned_state::read_values(in, n[0], "the instance-based values");
+  coords_.clear();
+  values_.clear();
+  traces_.clear();
+  if (grid_) grid_->clear();
+  for (std::size_t i = 0; i < n[0]; ++i) append(&coords[i * dims_], values[i]);
 }
 
 std::uint32_t InstanceBased::add_case(const double* point, double q) {

@@ -29,6 +29,7 @@
 // order, hence bit-identical values and runs.
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +92,10 @@ class InstanceBased {
   void neighbours(const double* point, std::vector<std::uint32_t>& out) const;
   // Case i's point in search coordinates (scaled, wrapped).
   const double* case_coordinates(std::size_t i) const { return &coords_[i * dims_]; }
+
+  // The cases (agents/learned_state.h); load() replaces the memory.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
 
   std::vector<double>& values() { return values_; }
   const std::vector<double>& values() const { return values_; }

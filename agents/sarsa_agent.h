@@ -38,6 +38,7 @@ struct SarsaParameters {
   double lambda = 0.7;   // trace decay
   double epsilon = 0.0;  // exploration probability (the paper uses 0)
   double trace_cutoff = 1e-4;  // traces below this are dropped (doc/DECISIONS.md)
+  bool learning = true;        // false: act greedily (epsilon-greedy) without updating anything
   void validate() const;
 };
 
@@ -77,11 +78,15 @@ class SarsaAgent final : public Agent {
   std::unique_ptr<Action> start_trial(const Sensation& s) override {
     approximator_.begin_trial();
     const double u = choose(real_state(s, state_size_), point_);
-    approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
+    if (parameters_.learning) approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
     return make_action(u);
   }
 
   std::unique_ptr<Action> step(const Sensation* next_s, double reward) override {
+    if (!parameters_.learning) {  // evaluation: the greedy policy, nothing updated
+      if (next_s == TERMINAL_STATE) return nullptr;
+      return make_action(choose(real_state(*next_s, state_size_), point_));
+    }
     const double q_t = approximator_.value(point_.data());  // Q(x, u) with the current weights
     if (next_s == TERMINAL_STATE) {
       learn(reward - q_t);  // zero future value at a failure
@@ -98,6 +103,18 @@ class SarsaAgent final : public Agent {
   const Approximator& approximator() const { return approximator_; }
   const SarsaParameters& parameters() const { return parameters_; }
   std::size_t num_cases() const { return approximator_.num_cases(); }
+
+  // The learned parameters (weights or cases), for --save-agent / --load-agent.
+  void save(std::ostream& out) const
+    requires SavableApproximator<Approximator>
+  {
+    approximator_.save(out);
+  }
+  void load(std::istream& in)
+    requires SavableApproximator<Approximator>
+  {
+    approximator_.load(in);
+  }
 
  private:
   // The epsilon-greedy one-step search at state x. Writes the skewed point

@@ -3,6 +3,7 @@ set(RLI_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/configs)
 
 add_library(experiments_lib STATIC
   lib/agent_factory.h
+  lib/agent_file.cpp lib/agent_file.h
   lib/cli.cpp lib/cli.h
   lib/config.cpp lib/config.h
   lib/checkpoint.cpp lib/checkpoint.h

@@ -5,3 +5,4 @@ rli_add_test(NAME test_cmac SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cmac.cpp LI
 rli_add_test(NAME test_skewing SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_skewing.cpp LIBS agents)
 rli_add_test(NAME test_sarsa SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sarsa.cpp LIBS agents)
 rli_add_test(NAME test_runner SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_runner.cpp LIBS experiments_lib)
+rli_add_test(NAME test_agent_file SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_agent_file.cpp LIBS experiments_lib)

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <istream>
+#include <ostream>
 #include <memory>
 #include <vector>
 
@@ -35,10 +37,13 @@ struct AgentContext {
   }
 };
 
-// An agent with a view of its memory size (cases; 0 for a CMAC or LQR).
+// An agent with a view of its memory size (cases; 0 for a CMAC or LQR) and
+// access to its learned parameters (empty for agents that learn nothing).
 struct BuiltAgent {
   std::unique_ptr<Agent> agent;
   std::function<std::size_t()> num_cases;
+  std::function<void(std::ostream&)> save;
+  std::function<void(std::istream&)> load;
 };
 
 template <class Approximator>
@@ -46,7 +51,12 @@ BuiltAgent make_sarsa_agent(const AgentContext& c, Approximator approximator) {
   auto agent = std::make_unique<SarsaAgent<Approximator>>(c.sarsa, std::move(approximator), c.candidates, c.skewing,
                                                           c.state_size, c.action_min, c.action_max, c.random);
   auto* raw = agent.get();
-  return {std::move(agent), [raw] { return raw->num_cases(); }};
+  BuiltAgent built{std::move(agent), [raw] { return raw->num_cases(); }, {}, {}};
+  if constexpr (SavableApproximator<Approximator>) {
+    built.save = [raw](std::ostream& out) { raw->save(out); };
+    built.load = [raw](std::istream& in) { raw->load(in); };
+  }
+  return built;
 }
 
 }  // namespace rli

@@ -86,6 +86,8 @@ po::options_description experiment_options(ExperimentConfig& c) {
        "probability of a uniformly random action [0, 1]")
       ("sarsa.trace_cutoff", po::value(&c.sarsa.trace_cutoff)->default_value(c.sarsa.trace_cutoff),
        "traces below this are dropped from the active list [0, 1)")
+      ("sarsa.learning", po::value(&c.sarsa.learning)->default_value(c.sarsa.learning),
+       "false: act greedily without learning (evaluate a --load-agent agent)")
       ("sarsa.action_levels", po::value(&c.action_levels)->default_value(c.action_levels),
        "candidate actions of the one-step search (>= 1)")
       ("sarsa.action_placement", po::value(&c.action_placement)->default_value(c.action_placement),

@@ -100,7 +100,7 @@ BuiltAgent make_agent(const ExperimentConfig& c, std::uint64_t replication) {
     auto lqr = LqrParameters::double_integrator();
     lqr.u_min(0) = c.double_integrator.a_min;
     lqr.u_max(0) = c.double_integrator.a_max;
-    return {std::make_unique<LqrAgent>(lqr), [] { return std::size_t{0}; }};
+    return {std::make_unique<LqrAgent>(lqr), [] { return std::size_t{0}; }, {}, {}};  // nothing to save
   }
   AgentContext ctx = make_agent_context(c, replication);
   if (c.approximator == "cmac") {

@@ -1,0 +1,105 @@
+#include "lib/agent_file.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "lib/output_file.h"
+
+namespace rli {
+
+namespace {
+
+bool structural(const std::string& key, const std::string& approximator) {
+  static const char* exact[] = {"environment", "approximator", "skewing", "skew_exponents", "skew_normalisation",
+                                "sarsa.action_levels", "sarsa.action_placement",
+                                "double_integrator.a_min", "double_integrator.a_max", "double_integrator.p_bound",
+                                "double_integrator.v_bound", "pendulum.alpha_min", "pendulum.alpha_max",
+                                "pendulum.omega_bound"};
+  for (const char* k : exact)
+    if (key == k) return true;
+  // Only the options of this run's approximator; not the memory bound or
+  // the search method, which do not change what was learned.
+  const std::string prefix = approximator == "cmac"             ? "cmac."
+                             : approximator == "instance_based" ? "instance."
+                             : approximator == "case_based"     ? "case."
+                                                                : "";
+  return !prefix.empty() && key.rfind(prefix, 0) == 0 && key.find("max_cases") == std::string::npos &&
+         key.find("search") == std::string::npos;
+}
+
+std::runtime_error error(const std::filesystem::path& path, const std::string& what) {
+  return std::runtime_error("agent file '" + path.string() + "': " + what);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> structural_options(const ExperimentConfig& c) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [key, value] : c.effective)
+    if (structural(key, c.approximator)) out.emplace_back(key, value);
+  return out;
+}
+
+void write_agent_file(const std::filesystem::path& path, const ExperimentConfig& c,
+                      const std::vector<std::string>& blocks) {
+  OutputFile file(path);
+  auto& out = file.stream();
+  out << "rli-agent-file " << kAgentFileVersion << "\n";
+  out << "configuration " << c.id() << "\n";
+  for (const auto& [key, value] : structural_options(c)) out << "key " << key << " = " << value << "\n";
+  out << "replications " << blocks.size() << "\n";
+  for (std::size_t r = 0; r < blocks.size(); ++r)
+    out << "replication " << r << "\n" << blocks[r] << "end-replication\n";
+  out << "end-file\n";
+  file.commit();
+}
+
+std::vector<std::string> read_agent_file(const std::filesystem::path& path, const ExperimentConfig& c) {
+  std::ifstream in(path);
+  if (!in) throw error(path, "cannot be read");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("rli-agent-file ", 0) != 0) throw error(path, "not an agent file");
+  if (line != "rli-agent-file " + std::to_string(kAgentFileVersion))
+    throw error(path, "format '" + line.substr(15) + "', this program reads format " + std::to_string(kAgentFileVersion));
+  if (!std::getline(in, line) || line != "configuration " + c.id())
+    throw error(path, "was saved for '" + (line.size() > 14 ? line.substr(14) : line) + "', this run is " + c.id());
+  std::vector<std::pair<std::string, std::string>> stored;
+  while (std::getline(in, line) && line.rfind("key ", 0) == 0) {
+    const auto eq = line.find(" = ");
+    if (eq == std::string::npos) throw error(path, "malformed line '" + line + "'");
+    stored.emplace_back(line.substr(4, eq - 4), line.substr(eq + 3));
+  }
+  const auto current = structural_options(c);
+  for (const auto& [key, value] : current) {
+    auto it = std::find_if(stored.begin(), stored.end(), [&](const auto& kv) { return kv.first == key; });
+    if (it == stored.end()) throw error(path, "does not record option " + key);
+    if (it->second != value)
+      throw error(path, "was saved with " + key + " = " + it->second + ", this run has " + key + " = " + value);
+  }
+  std::size_t count = 0;
+  if (line.rfind("replications ", 0) != 0) throw error(path, "malformed (no replication count)");
+  try {
+    count = std::stoul(line.substr(13));
+  } catch (const std::exception&) {
+    throw error(path, "malformed replication count");
+  }
+  if (count < static_cast<std::size_t>(c.replications))
+    throw error(path, "holds " + std::to_string(count) + " replications, this run needs " +
+                          std::to_string(c.replications));
+  std::vector<std::string> blocks;
+  for (std::size_t r = 0; r < count; ++r) {
+    if (!std::getline(in, line) || line != "replication " + std::to_string(r))
+      throw error(path, "is truncated or malformed at replication " + std::to_string(r));
+    std::string block;
+    while (std::getline(in, line) && line != "end-replication") block += line + "\n";
+    if (!in) throw error(path, "is truncated in replication " + std::to_string(r));
+    blocks.push_back(std::move(block));
+  }
+  if (!std::getline(in, line) || line != "end-file") throw error(path, "is truncated (no end-file)");
+  blocks.resize(static_cast<std::size_t>(c.replications));
+  return blocks;
+}
+
+}  // namespace rli
