@@ -35,6 +35,16 @@ concept StateActionApproximator = requires(A& a, const A& ca, const double* p, d
   { ca.num_cases() } -> std::convertible_to<std::size_t>;
 };
 
+// Optionally (the CMAC): a visit of a candidate of the last one-step search
+// that reuses the search's tiles, and Q at the last visited point from the
+// tiles the visit stored. Both give exactly what visit(point) and
+// value(point) give; they only save recomputing the tiles.
+template <class A>
+concept ReusesSearch = requires(A& a, const A& ca, std::size_t c, double d) {
+  a.visit_candidate(c, d, d);
+  { ca.visited_value() } -> std::convertible_to<double>;
+};
+
 template <class A>
 concept SavableApproximator = StateActionApproximator<A> && requires(A& a, const A& ca, std::ostream& os,
                                                                       std::istream& is) {

@@ -158,6 +158,8 @@ Cmac::Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::si
   traces_.resize(weights_.size());
   trace_value_ = 1.0 / static_cast<double>(tiling_count);  // eq. 12, footnote 4: |F| = N
   scratch_keys_.resize(action_tilings_.size());
+  search_state_tiles_.resize(state_tilings_.size());
+  visited_tiles_.resize(tiling_count);
 
   naive_candidates_ = candidates;
   // Precompute the action part of every action tiling's key per candidate.
@@ -173,19 +175,6 @@ Cmac::Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::si
   }
 }
 
-std::int64_t Cmac::coordinate(const Axis& a, double x) {
-  const double z = (x - a.lo) * a.scale + a.offset;
-  // Clamp before converting so extreme or non-finite inputs stay defined.
-  const double zc = std::clamp(z, -1.0, static_cast<double>(a.tiles) + 1.0);
-  auto c = static_cast<std::int64_t>(std::floor(zc));
-  if (a.periodic) {
-    c %= a.tiles;
-    if (c < 0) c += a.tiles;
-    return c;
-  }
-  return std::clamp<std::int64_t>(c, 0, a.tiles - 1);
-}
-
 std::uint64_t Cmac::key(const Tiling& t, const double* point, std::size_t first_axis, std::size_t end_axis) const {
   std::uint64_t k = 0;
   for (std::size_t i = first_axis; i < end_axis; ++i) {
@@ -195,8 +184,7 @@ std::uint64_t Cmac::key(const Tiling& t, const double* point, std::size_t first_
   return k;
 }
 
-std::uint32_t Cmac::index(std::uint64_t key) const {
-  if (parameters_.memory_size == 0) return static_cast<std::uint32_t>(key);
+std::uint32_t Cmac::hashed_index(std::uint64_t key) const {
   return static_cast<std::uint32_t>(mix64(key) % parameters_.memory_size);
 }
 
@@ -215,7 +203,11 @@ double Cmac::value(const double* point) const {
 
 void Cmac::evaluate_candidates(const double* state, double* q) const {
   double partial = 0.0;
-  for (const Tiling& t : state_tilings_) partial += weights_[index(t.base + key(t, state, 0, t.axes.size()))];
+  for (std::size_t i = 0; i < state_tilings_.size(); ++i) {
+    const Tiling& t = state_tilings_[i];
+    search_state_tiles_[i] = index(t.base + key(t, state, 0, t.axes.size()));
+    partial += weights_[search_state_tiles_[i]];
+  }
   for (std::size_t t = 0; t < action_tilings_.size(); ++t) {
     const Tiling& tl = action_tilings_[t];
     scratch_keys_[t] = tl.base + key(tl, state, 0, tl.state_axes);
@@ -226,7 +218,12 @@ void Cmac::evaluate_candidates(const double* state, double* q) const {
   for (std::size_t t = 0; t < action_tilings_.size(); ++t) {
     const std::uint64_t s = scratch_keys_[t];
     const std::uint64_t* ck = &candidate_keys_[t * C];
-    for (std::size_t c = 0; c < C; ++c) q[c] += weights_[index(s + ck[c])];
+    if (parameters_.memory_size == 0) {
+      const double* w = weights_.data() + s;
+      for (std::size_t c = 0; c < C; ++c) q[c] += w[ck[c]];
+    } else {
+      for (std::size_t c = 0; c < C; ++c) q[c] += weights_[hashed_index(s + ck[c])];
+    }
   }
 }
 
@@ -254,10 +251,22 @@ void Cmac::load(std::istream& in) {
   traces_.clear();
 }
 
-void Cmac::visit(const double* point, double decay, double cutoff) {
+void Cmac::set_visited_traces(double decay, double cutoff) {
   traces_.decay(decay, cutoff);
-  for (const Tiling& t : state_tilings_) traces_.replace(index(t.base + key(t, point, 0, t.axes.size())), trace_value_);
-  for (const Tiling& t : action_tilings_) traces_.replace(index(t.base + key(t, point, 0, t.axes.size())), trace_value_);
+  for (std::uint32_t f : visited_tiles_) traces_.replace(f, trace_value_);
+}
+
+void Cmac::visit(const double* point, double decay, double cutoff) {
+  active_tiles(point, visited_tiles_.data());
+  set_visited_traces(decay, cutoff);
+}
+
+void Cmac::visit_candidate(std::size_t c, double decay, double cutoff) {
+  std::size_t n = 0;
+  for (std::uint32_t f : search_state_tiles_) visited_tiles_[n++] = f;
+  for (std::size_t t = 0; t < action_tilings_.size(); ++t)
+    visited_tiles_[n++] = index(scratch_keys_[t] + candidate_keys_[t * num_candidates_ + c]);
+  set_visited_traces(decay, cutoff);
 }
 
 }  // namespace rli

@@ -79,6 +79,16 @@ class Cmac {
   void begin_trial() { traces_.clear(); }
   // e <- gamma lambda e, then e = 1/|F| on F(point) (replacing traces).
   void visit(const double* point, double decay, double cutoff);
+  // The same for candidate c at the state of the last evaluate_candidates()
+  // call, reusing the tiles that search computed.
+  void visit_candidate(std::size_t c, double decay, double cutoff);
+  // Q at the last visited point with the current weights: the same sum as
+  // value(point), from the tiles the visit stored.
+  double visited_value() const {
+    double q = 0.0;
+    for (std::uint32_t f : visited_tiles_) q += weights_[f];
+    return q;
+  }
   // w <- w + step e, step = alpha delta.
   void update(double step) { traces_.add_to(weights_, step); }
 
@@ -107,8 +117,28 @@ class Cmac {
   };
 
   std::uint64_t key(const Tiling& t, const double* point, std::size_t first_axis, std::size_t end_axis) const;
-  std::uint32_t index(std::uint64_t key) const;
-  static std::int64_t coordinate(const Axis& a, double x);
+  std::uint32_t index(std::uint64_t key) const {
+    return parameters_.memory_size == 0 ? static_cast<std::uint32_t>(key) : hashed_index(key);
+  }
+  std::uint32_t hashed_index(std::uint64_t key) const;
+  void set_visited_traces(double decay, double cutoff);
+
+  // The tile coordinate of x on one axis: floor((x - lo) * scale + offset),
+  // clamped to the axis (or wrapped when periodic). Inline, with an integer
+  // floor, because it runs about 200 times per decision step.
+  static std::int64_t coordinate(const Axis& a, double x) {
+    double z = (x - a.lo) * a.scale + a.offset;
+    const double top = static_cast<double>(a.tiles) + 1.0;
+    z = z < -1.0 ? -1.0 : (z > top ? top : z);  // also keeps extreme inputs defined
+    if (z != z) z = 0.0;                        // NaN
+    auto c = static_cast<std::int64_t>(z);      // truncation toward zero ...
+    if (static_cast<double>(c) > z) --c;        // ... made a floor
+    if (a.periodic) {
+      c %= a.tiles;
+      return c < 0 ? c + a.tiles : c;
+    }
+    return c < 0 ? 0 : (c >= a.tiles ? a.tiles - 1 : c);
+  }
 
   CmacParameters parameters_;
   std::vector<VariableRange> ranges_;
@@ -121,7 +151,9 @@ class Cmac {
   std::vector<double> weights_;
   ActiveTraces traces_;
   double trace_value_;  // 1 / |F|
-  mutable std::vector<std::uint64_t> scratch_keys_;
+  mutable std::vector<std::uint64_t> scratch_keys_;        // last search: state part of each action tiling's key
+  mutable std::vector<std::uint32_t> search_state_tiles_;  // last search: tiles of the action-free tilings
+  std::vector<std::uint32_t> visited_tiles_;               // F(x, u) of the last visit, in summation order
 };
 
 }  // namespace rli

@@ -78,7 +78,7 @@ class SarsaAgent final : public Agent {
   std::unique_ptr<Action> start_trial(const Sensation& s) override {
     approximator_.begin_trial();
     const double u = choose(real_state(s, state_size_), point_);
-    if (parameters_.learning) approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
+    if (parameters_.learning) visit();
     return make_action(u);
   }
 
@@ -87,7 +87,7 @@ class SarsaAgent final : public Agent {
       if (next_s == TERMINAL_STATE) return nullptr;
       return make_action(choose(real_state(*next_s, state_size_), point_));
     }
-    const double q_t = approximator_.value(point_.data());  // Q(x, u) with the current weights
+    const double q_t = visited_value();  // Q(x, u) with the current weights
     if (next_s == TERMINAL_STATE) {
       learn(reward - q_t);  // zero future value at a failure
       return nullptr;
@@ -95,7 +95,7 @@ class SarsaAgent final : public Agent {
     const double u = choose(real_state(*next_s, state_size_), next_point_);
     learn(reward + parameters_.gamma * chosen_q_ - q_t);
     point_.swap(next_point_);
-    approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
+    visit();
     return make_action(u);
   }
 
@@ -126,6 +126,7 @@ class SarsaAgent final : public Agent {
       const double u = random_.uniform(action_min_, action_max_);
       point[state_size_] = skewing_[state_size_](u);
       chosen_q_ = approximator_.value(point.data());
+      chosen_candidate_ = kExploratory;
       check_finite(chosen_q_);
       return u;
     }
@@ -143,7 +144,28 @@ class SarsaAgent final : public Agent {
     const std::size_t pick = n_ties == 1 ? ties_[0] : ties_[random_.below(n_ties)];
     point[state_size_] = approximator_skewed_candidate(pick);
     chosen_q_ = q_[pick];
+    chosen_candidate_ = pick;
     return candidates_[pick];
+  }
+
+  // Replacing traces at point_, the pair just chosen.
+  void visit() {
+    if constexpr (ReusesSearch<Approximator>) {
+      if (chosen_candidate_ != kExploratory) {
+        approximator_.visit_candidate(chosen_candidate_, gamma_lambda_, parameters_.trace_cutoff);
+        return;
+      }
+    }
+    approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
+  }
+
+  // Q at point_ (the last visited pair) with the current weights.
+  double visited_value() const {
+    if constexpr (ReusesSearch<Approximator>) {
+      return approximator_.visited_value();
+    } else {
+      return approximator_.value(point_.data());
+    }
   }
 
   double approximator_skewed_candidate(std::size_t c) const { return skewing_[state_size_](candidates_[c]); }
@@ -175,6 +197,8 @@ class SarsaAgent final : public Agent {
   std::vector<double> point_, next_point_;
   double gamma_lambda_;
   double chosen_q_ = 0.0;
+  static constexpr std::size_t kExploratory = static_cast<std::size_t>(-1);
+  std::size_t chosen_candidate_ = kExploratory;  // index of the chosen action, or kExploratory
 };
 
 }  // namespace rli
