@@ -8,6 +8,7 @@
 #include "lib/agent_file.h"
 #include "lib/config.h"
 #include "lib/factory.h"
+#include "lib/runner.h"
 #include "rlinterface/simulation.h"
 
 namespace fs = std::filesystem;
@@ -133,5 +134,35 @@ BOOST_AUTO_TEST_CASE(bad_agent_files_are_refused_with_a_clear_error) {
   auto agent = rli::make_agent(c, 0);
   std::istringstream in(blocks[0]);
   BOOST_CHECK_THROW(agent.load(in), std::runtime_error);
+  fs::remove(path);
+}
+
+BOOST_AUTO_TEST_CASE(runner_saves_and_restores_every_replication) {
+  auto c = config("double_integrator_cmac.ini", {"--trials", "30"});
+  rli::RunOptions save;
+  save.save_agents = true;
+  const auto trained = rli::run_experiment(c, save);
+  std::vector<std::string> blocks;
+  for (const auto& rep : trained.replications) blocks.push_back(rep.agent_state);
+  const auto path = temp_file("runner");
+  rli::write_agent_file(path, c, blocks);
+  const auto loaded = rli::read_agent_file(path, c);
+  BOOST_TEST(loaded == blocks);
+
+  // Greedy evaluation of the loaded agents, twice: the same trial each time,
+  // and nothing learned (the saved state is unchanged afterwards).
+  auto e = c;
+  e.trials = 1;
+  e.sarsa.learning = false;
+  rli::RunOptions load;
+  load.load_agents = &loaded;
+  load.save_agents = true;
+  const auto first = rli::run_experiment(e, load);
+  const auto second = rli::run_experiment(e, load);
+  for (std::size_t r = 0; r < 2; ++r) {
+    BOOST_TEST(first.replications[r].trials[0].cost == second.replications[r].trials[0].cost);
+    BOOST_TEST(first.replications[r].trials[0].steps == 200);
+    BOOST_TEST(first.replications[r].agent_state == blocks[r]);
+  }
   fs::remove(path);
 }

@@ -84,6 +84,7 @@ void save_replication(const std::filesystem::path& output, const ExperimentConfi
   out << "# replication " << replication << '\n';
   out << "# status " << (result.diverged ? "diverged" : "finished") << '\n';
   out << "# message " << one_line(result.message) << '\n';
+  out << "# cases_refused " << result.cases_refused << '\n';
   for (const auto& [key, value] : replication_options(c)) out << "# option " << key << " = " << value << '\n';
   out << "trial,steps,cost,cases,in_bounds\n";
   for (std::size_t t = 0; t < result.trials.size(); ++t) {
@@ -127,6 +128,7 @@ ReplicationResult load_replication(const std::filesystem::path& file, const Expe
     else if (starts_with(line, "# replication ")) stored_replication = std::atol(line.c_str() + 14);
     else if (starts_with(line, "# status ")) status = line.substr(9);
     else if (starts_with(line, "# message ")) result.message = line.substr(10);
+    else if (starts_with(line, "# cases_refused ")) result.cases_refused = std::strtoull(line.c_str() + 16, nullptr, 10);
     else if (line == "# message") result.message.clear();
     else if (starts_with(line, "# option ")) {
       const auto eq = line.find(" = ", 9);

@@ -205,7 +205,12 @@ bool load_config(int argc, char* argv[], const std::string& program, const std::
       ("config,c", po::value(&config_path)->default_value(default_config),
        "INI file with the configuration (experiments/configs/)")
       ("output,o", po::value(&c.output)->default_value(c.output),
-       "result folder (trials.csv, summary.json); default results/<id>");
+       "result folder (trials.csv, summary.json); default results/<id>")
+      ("save-agent", po::value(&c.save_agent)->default_value(c.save_agent),
+       "at the end, write every replication's learned approximator (weights or cases) to FILE")
+      ("load-agent", po::value(&c.load_agent)->default_value(c.load_agent),
+       "start every replication from the agents in FILE (saved by --save-agent with the same configuration); "
+       "with --sarsa.learning false, evaluate them greedily");
   po::options_description all = experiment_options(c);
   all.add(top);
   po::variables_map vm;

@@ -31,6 +31,8 @@ struct ExperimentConfig {
   std::uint64_t seed = 1997;
   int threads = 0;            // 0: all cores
   std::string output;         // result folder
+  std::string save_agent;     // write every replication's learned agent here at the end (agent_file.h)
+  std::string load_agent;     // start every replication from the agents saved here
 
   SarsaParameters sarsa;
   int action_levels = 25;

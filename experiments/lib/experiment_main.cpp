@@ -9,6 +9,7 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "lib/agent_file.h"
 #include "lib/checkpoint.h"
 #include "lib/cli.h"
 #include "lib/config.h"
@@ -104,6 +105,17 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
       return 0;
     }
     check_before_run(c);
+    if (resume && !c.save_agent.empty())
+      throw cli::UsageError("--save-agent cannot be combined with --resume (the kept replications hold no agent); "
+                            "accepted: rerun without --resume");
+    std::vector<std::string> loaded_agents;
+    if (!c.load_agent.empty()) {
+      try {
+        loaded_agents = read_agent_file(c.load_agent, c);
+      } catch (const std::runtime_error& e) {
+        throw cli::UsageError(std::string("--load-agent: ") + e.what());
+      }
+    }
     const std::filesystem::path out = c.output;
     prepare_output(out);
 
@@ -127,6 +139,8 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
     options.stop = &interrupt.flag();
     options.skip = done.present;
     options.on_finished = [&](int r, const ReplicationResult& result) { save_replication(out, c, r, result); };
+    if (!c.load_agent.empty()) options.load_agents = &loaded_agents;
+    options.save_agents = !c.save_agent.empty();
     RunResult run = run_experiment(c, options);
     progress.finish();
     for (std::size_t r = 0; r < done.present.size(); ++r)
@@ -147,6 +161,12 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
     write_json(out / "summary.json",
                summary_document(c.replications, c.seed, run.wall_seconds, nlohmann::json::array({entry})));
     remove_checkpoints(out);  // the run is complete: trials.csv holds every replication
+    if (!c.save_agent.empty()) {
+      std::vector<std::string> blocks;
+      for (const auto& rep : run.replications) blocks.push_back(rep.agent_state);
+      write_agent_file(c.save_agent, c, blocks);
+      std::printf("%s: saved %d agents to %s\n", program.c_str(), c.replications, c.save_agent.c_str());
+    }
 
     const auto& cost = entry["cost"];
     const auto& steps = entry["steps"];

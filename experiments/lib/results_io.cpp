@@ -21,7 +21,7 @@ void write_trials_csv(const std::filesystem::path& path, const ExperimentConfig&
   // threads and output do not change the results, so the file does not record them
   // (the same seed gives the same bytes whatever the thread count).
   for (const auto& [key, value] : c.effective)
-    if (key != "threads" && key != "output" && key != "config") out << "# " << key << " = " << value << "\n";
+    if (key != "threads" && key != "output" && key != "config" && key != "save-agent") out << "# " << key << " = " << value << "\n";
   out << "replication,trial,steps,cost,cases,in_bounds\n";
   for (std::size_t r = 0; r < run.replications.size(); ++r) {
     const auto& rep = run.replications[r];
@@ -50,10 +50,11 @@ std::string skewing_of(const ExperimentConfig& c) { return c.skewing; }
 nlohmann::json summary_entry(const ExperimentConfig& c, const RunResult& run, const std::string& trials_csv) {
   const int report = reported_trial(c);
   std::vector<double> cost, steps;
-  int diverged = 0, unfinished = 0;
+  int diverged = 0, unfinished = 0, memory_full = 0;
   std::size_t max_cases = 0;
   for (const auto& rep : run.replications) {
     if (rep.diverged) ++diverged;
+    if (rep.cases_refused > 0) ++memory_full;
     if (!rep.finished) ++unfinished;
     if (rep.diverged || !rep.finished || static_cast<int>(rep.trials.size()) < report) continue;
     cost.push_back(rep.trials[static_cast<std::size_t>(report - 1)].cost);
@@ -99,6 +100,7 @@ nlohmann::json summary_entry(const ExperimentConfig& c, const RunResult& run, co
   e["trials_csv"] = trials_csv;
   e["diverged_replications"] = diverged;
   e["unfinished_replications"] = unfinished;
+  e["memory_full_replications"] = memory_full;  // reached max_cases (cases were refused)
   e["cases_at_report_trial_max"] = max_cases;
   nlohmann::json messages = nlohmann::json::array();
   for (const auto& rep : run.replications)

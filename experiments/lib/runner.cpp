@@ -1,10 +1,12 @@
 #include "lib/runner.h"
 
 #include <chrono>
+#include <sstream>
 #include <mutex>
 #include <thread>
 
 #include "lib/factory.h"
+#include "lib/memory_agents.h"
 #include "rlinterface/simulation.h"
 
 namespace rli {
@@ -58,11 +60,31 @@ int resolve_threads(int requested) {
   return n == 0 ? 1 : static_cast<int>(n);
 }
 
-ReplicationResult run_replication(const ExperimentConfig& c, int replication, const std::atomic<bool>* stop) {
+ReplicationResult run_replication(const ExperimentConfig& c, int replication, const std::atomic<bool>* stop,
+                                  const std::string* initial_agent, bool save_agent) {
   ReplicationResult result;
   result.trials.reserve(static_cast<std::size_t>(c.trials));
   auto environment = make_environment(c);
   BuiltAgent agent = make_agent(c, static_cast<std::uint64_t>(replication));
+  if ((initial_agent != nullptr || save_agent) && !agent.save)
+    throw std::runtime_error("the " + c.approximator + " agent has no learned parameters to save or load");
+  if (initial_agent != nullptr) {
+    std::istringstream in(*initial_agent);
+    try {
+      agent.load(in);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("replication " + std::to_string(replication) + ": " + e.what());
+    }
+  }
+  auto finish = [&] {
+    result.finished = true;
+    result.cases_refused = cases_refused(*agent.agent);
+    if (save_agent) {
+      std::ostringstream out;
+      agent.save(out);
+      result.agent_state = out.str();
+    }
+  };
   TimeLimit limited(*environment, c.max_steps);
   Environment& env = c.time_limit_terminal ? static_cast<Environment&>(limited) : *environment;
   TrialSimulation sim;
@@ -76,7 +98,7 @@ ReplicationResult run_replication(const ExperimentConfig& c, int replication, co
       result.diverged = true;
       result.message = c.id() + ", replication " + std::to_string(replication) + ", trial " + std::to_string(t) +
                        ": " + e.what();
-      result.finished = true;
+      finish();
       return result;
     }
     TrialRecord r;
@@ -86,7 +108,10 @@ ReplicationResult run_replication(const ExperimentConfig& c, int replication, co
     r.in_bounds = !sim.terminal || (c.time_limit_terminal && limited.timed_out);
     result.trials.push_back(r);
   }
-  result.finished = true;
+  finish();
+  if (result.cases_refused > 0)
+    result.message = c.id() + ", replication " + std::to_string(replication) + ": the memory bound (max_cases) was " +
+                     "reached; " + std::to_string(result.cases_refused) + " cases were not added";
   return result;
 }
 
@@ -118,7 +143,9 @@ RunResult run_experiment(const ExperimentConfig& c, const RunOptions& options) {
       }
       try {
         auto& result = run.replications[static_cast<std::size_t>(r)];
-        result = run_replication(c, r, options.stop);
+        const std::string* initial =
+            options.load_agents != nullptr ? &(*options.load_agents)[static_cast<std::size_t>(r)] : nullptr;
+        result = run_replication(c, r, options.stop, initial, options.save_agents);
         if (result.finished && options.on_finished) options.on_finished(r, result);
         if (result.finished) completed.fetch_add(1);
       } catch (...) {

@@ -27,6 +27,8 @@ struct ReplicationResult {
   bool finished = false;
   bool diverged = false;   // stopped early: a Q estimate or TD error became non-finite
   std::string message;     // why it stopped, when it did
+  std::size_t cases_refused = 0;  // visits that wanted a new case after the memory bound was reached
+  std::string agent_state;        // the learned parameters at the end (with save_agents)
 };
 
 struct RunResult {
@@ -50,11 +52,18 @@ struct RunOptions {
   // (finished == true, diverged or not), e.g. to keep it on disk; an
   // exception stops the run and is rethrown by run_experiment.
   std::function<void(int replication, const ReplicationResult&)> on_finished;
+  // Saved agents: start replication r from (*load_agents)[r] (agent_file.h
+  // blocks), and/or keep each replication's learned parameters at the end.
+  const std::vector<std::string>* load_agents = nullptr;
+  bool save_agents = false;
 };
 
 // Runs one replication in the calling thread.
+// `initial_agent`: learned parameters to start from (nullptr: a fresh agent);
+// `save_agent`: keep the learned parameters in the result's agent_state.
 ReplicationResult run_replication(const ExperimentConfig& c, int replication,
-                                  const std::atomic<bool>* stop = nullptr);
+                                  const std::atomic<bool>* stop = nullptr,
+                                  const std::string* initial_agent = nullptr, bool save_agent = false);
 
 RunResult run_experiment(const ExperimentConfig& c, const RunOptions& options = {});
 
