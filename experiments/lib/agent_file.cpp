@@ -72,8 +72,10 @@ std::vector<std::string> read_agent_file(const std::filesystem::path& path, cons
     stored.emplace_back(line.substr(4, eq - 4), line.substr(eq + 3));
   }
   const auto current = structural_options(c);
-  for (const auto& [key, value] : current) {
-    auto it = std::find_if(stored.begin(), stored.end(), [&](const auto& kv) { return kv.first == key; });
+  for (const auto& option : current) {
+    const std::string& key = option.first;
+    const std::string& value = option.second;
+    auto it = std::find_if(stored.begin(), stored.end(), [&key](const auto& kv) { return kv.first == key; });
     if (it == stored.end()) throw error(path, "does not record option " + key);
     if (it->second != value)
       throw error(path, "was saved with " + key + " = " + it->second + ", this run has " + key + " = " + value);

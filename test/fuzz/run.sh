@@ -17,11 +17,13 @@ if [[ -z $cxx ]]; then
   exit 1
 fi
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(fuzz_config)
-# Agent-file loading (--load-agent) gets a target here once saved agents land.
+[[ ${#targets[@]} -gt 0 ]] || targets=(fuzz_config fuzz_agent_file)
 
+# Configured every time (cheap), so a target added since the last run is known.
 if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" >/dev/null
+else
+  cmake -S "$here" -B "$build" >/dev/null
 fi
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
