@@ -62,6 +62,10 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
     space_.map(point.data(), z_.data());
     std::copy_n(&z_[state_size_], action_size, &candidate_actions_[c * action_size]);
   }
+  sorted_candidates_ = action_size == 1 && !ranges_[state_size_].periodic &&
+                       std::is_sorted(candidate_actions_.begin(), candidate_actions_.end());
+  sum_w_.assign(num_candidates_, 0.0);
+  sum_wq_.assign(num_candidates_, 0.0);
 
   const std::size_t reserve = std::min(parameters_.max_cases, kInitialReserve);
   coords_.reserve(reserve * dims_);
@@ -136,6 +140,33 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) const {
   for (std::size_t k = state_size_; k < dims_; ++k) z_[k] = ranges_[k].lo;
   space_.map(z_.data(), z_.data());
   gather(z_.data(), radius_k2_, /*state_only=*/true);
+  if (sorted_candidates_) {
+    // Case by case (in index order, so every candidate's sums are added in
+    // the same order as value() adds them), visiting only the candidates
+    // whose action is within reach of the case's: |u_c - u_i| <= sqrt(r^2 - d_x^2).
+    std::fill(sum_w_.begin(), sum_w_.end(), 0.0);
+    std::fill(sum_wq_.begin(), sum_wq_.end(), 0.0);
+    const double* cand = candidate_actions_.data();
+    const double* cand_end = cand + num_candidates_;
+    for (const Neighbour& n : near_) {
+      const double* c_point = &coords_[n.id * dims_];
+      const double reach = std::sqrt(std::max(0.0, radius_k2_ - n.d2)) * (1.0 + 1e-12) + 1e-300;
+      const double u = c_point[state_size_];
+      const auto first = static_cast<std::size_t>(std::lower_bound(cand, cand_end, u - reach) - cand);
+      const auto last = static_cast<std::size_t>(std::upper_bound(cand, cand_end, u + reach) - cand);
+      for (std::size_t c = first; c < last; ++c) {
+        z_[state_size_] = cand[c];
+        const double d2 = full_distance2(c_point, z_.data(), n.d2);
+        if (d2 <= radius_k2_) {  // eq. 13
+          const double w = kernel_(d2);
+          sum_w_[c] += w;
+          sum_wq_[c] += w * values_[n.id];
+        }
+      }
+    }
+    for (std::size_t c = 0; c < num_candidates_; ++c) q[c] = sum_w_[c] > 0.0 ? sum_wq_[c] / sum_w_[c] : 0.0;  // eq. 14
+    return;
+  }
   for (std::size_t c = 0; c < num_candidates_; ++c) {
     std::copy_n(&candidate_actions_[c * A], A, &z_[state_size_]);
     double sum_w = 0.0, sum_wq = 0.0;

@@ -131,6 +131,8 @@ class InstanceBased {
   mutable std::vector<double> z_;
   mutable std::vector<Neighbour> near_;
   mutable std::vector<double> weights_;
+  mutable std::vector<double> sum_w_, sum_wq_;  // per candidate, for the one-step search
+  bool sorted_candidates_ = false;              // one action variable, candidates ascending
 };
 
 }  // namespace rli
