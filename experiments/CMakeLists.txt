@@ -18,12 +18,14 @@ target_include_directories(experiments_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(experiments_lib PUBLIC agents environments rlinterface Boost::program_options
   nlohmann_json::nlohmann_json Threads::Threads rli_report)
 include(${CMAKE_CURRENT_SOURCE_DIR}/lib/memory_agents.cmake OPTIONAL)
-# The commit a result was produced from, recorded in summary.json.
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short HEAD
-  OUTPUT_VARIABLE RLI_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(RLI_GIT_COMMIT)
-  set_source_files_properties(lib/results_io.cpp PROPERTIES COMPILE_DEFINITIONS RLI_GIT_COMMIT="${RLI_GIT_COMMIT}")
-endif()
+# The commit a result was produced from, recorded in summary.json: regenerated
+# at every build, rewritten only when it changes.
+add_custom_target(rli_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lib/git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h)
+add_dependencies(experiments_lib rli_git_commit)
+target_include_directories(experiments_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_subdirectory(report)
 target_compile_definitions(experiments_lib PUBLIC RLI_CONFIG_DIR="${RLI_CONFIG_DIR}")

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sys/utsname.h>
 
+#include "git_commit.h"  // generated: RLI_GIT_COMMIT
 #include "lib/output_file.h"
 #include "report/paper_values.h"
 #include "report/statistics.h"
@@ -123,9 +124,7 @@ nlohmann::json summary_document(int replications, std::uint64_t seed, double wal
   d["date"] = date;
   utsname u{};
   if (uname(&u) == 0) d["machine"] = std::string(u.sysname) + " " + u.release + " " + u.machine;
-#ifdef RLI_GIT_COMMIT
   d["commit"] = RLI_GIT_COMMIT;
-#endif
   d["configurations"] = configurations;
   return d;
 }
