@@ -23,9 +23,14 @@ std::vector<TrialPoint> learning_curve(std::span<const TrialRow> rows) {
   std::vector<TrialPoint> curve;
   curve.reserve(by_trial.size());
   for (const auto& [trial, s] : by_trial) {
+    std::vector<double> sorted = s.cost;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    const double median = n == 0 ? 0.0 : (n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]));
     curve.push_back(TrialPoint{.trial = trial,
                                .steps = summarize(s.steps),
                                .cost = summarize(s.cost),
+                               .cost_median = median,
                                .in_bounds = s.in_bounds});
   }
   return curve;
@@ -65,14 +70,15 @@ std::optional<int> last_not_all_in_bounds(std::span<const TrialPoint> curve, std
 std::optional<int> stabilisation_trial(std::span<const TrialPoint> curve, const StabilisationRule& rule) {
   if (curve.empty() || rule.window == 0) return std::nullopt;
   const std::size_t window = std::min(rule.window, curve.size());
+  auto level = [&](const TrialPoint& p) { return rule.median ? p.cost_median : p.cost.mean; };
   double final_average = 0.0;
-  for (std::size_t i = curve.size() - window; i < curve.size(); ++i) final_average += curve[i].cost.mean;
+  for (std::size_t i = curve.size() - window; i < curve.size(); ++i) final_average += level(curve[i]);
   final_average /= static_cast<double>(window);
   const double band = rule.tolerance * std::abs(final_average);
   std::optional<int> stable_from;
   // Walk backwards while the curve stays inside the band.
   for (auto it = curve.rbegin(); it != curve.rend(); ++it) {
-    if (std::abs(it->cost.mean - final_average) > band) break;
+    if (std::abs(level(*it) - final_average) > band) break;
     stable_from = it->trial;
   }
   return stable_from;
@@ -94,6 +100,9 @@ CurveAnalysis analyse_curve(const ConfigurationResult& result, const Stabilisati
   a.first_all_in_bounds = first_all_in_bounds(a.curve, a.replications);
   a.last_not_all_in_bounds = last_not_all_in_bounds(a.curve, a.replications);
   a.stabilisation = stabilisation_trial(a.curve, rule);
+  StabilisationRule on_median = rule;
+  on_median.median = true;
+  a.stabilisation_median = stabilisation_trial(a.curve, on_median);
   return a;
 }
 

@@ -18,6 +18,7 @@ struct TrialPoint {
   int trial = 0;
   Summary steps;
   Summary cost;
+  double cost_median = 0.0;   // median cost across replications
   std::size_t in_bounds = 0;  // replications with in_bounds == 1
 };
 
@@ -45,6 +46,7 @@ std::optional<int> last_not_all_in_bounds(std::span<const TrialPoint> curve, std
 struct StabilisationRule {
   double tolerance = 0.10;  // relative band around the final average
   std::size_t window = 10;  // trials in the final average
+  bool median = false;      // use the median cost across replications instead of the mean
 };
 std::optional<int> stabilisation_trial(std::span<const TrialPoint> curve, const StabilisationRule& rule);
 
@@ -56,6 +58,7 @@ struct CurveAnalysis {
   std::optional<int> first_all_in_bounds;
   std::optional<int> last_not_all_in_bounds;
   std::optional<int> stabilisation;
+  std::optional<int> stabilisation_median;  // the same rule on the median cost (robust to single failures)
   // The curve's point at result->report_trial, if the CSV has that trial.
   const TrialPoint* at_report_trial() const;
 };

@@ -133,15 +133,16 @@ void write_metadata(std::ostream& out, const Context& ctx) {
   out << "### Configurations\n\n"
       << table_row({"configuration", "replications", "trials", "report trial", "max steps",
                     "first trial all in bounds (ours)", "stabilisation trial (ours)",
+                    "stabilisation trial, median rule (ours)",
                     "last trial with a replication out of bounds (ours)", "wall time (s)",
                     "diverged replications"})
-      << table_rule(10);
+      << table_rule(11);
   for (const ConfigurationResult& c : run.configurations) {
     const CurveAnalysis& a = ctx.analyses.at(c.id);
     out << table_row({"`" + c.id + "`", std::to_string(a.replications), std::to_string(c.trials),
                       std::to_string(c.report_trial), std::to_string(c.max_steps),
                       trial_or(a.first_all_in_bounds), trial_or(a.stabilisation),
-                      trial_or(a.last_not_all_in_bounds, "none"), fixed(c.wall_seconds, 1),
+                      trial_or(a.stabilisation_median), trial_or(a.last_not_all_in_bounds, "none"), fixed(c.wall_seconds, 1),
                       c.diverged_replications ? std::to_string(*c.diverged_replications) : "(not recorded)"});
   }
   out << "\n";
@@ -303,7 +304,10 @@ void write_claims(std::ostream& out, const Context& ctx) {
          "across replications at trial t and F the average of m_t over the last "
       << o.stabilisation.window << " trials. The stabilisation trial is the first trial s such that "
       << "abs(m_t - F) <= " << fixed(100.0 * o.stabilisation.tolerance, 0)
-      << "% of F for every t >= s (\"never\" if the last trial itself is outside that band).\n"
+      << "% of F for every t >= s (\"never\" if the last trial itself is outside that band). "
+         "One replication failing late (a cost spike of the failure penalty in the mean) resets it, so the "
+         "configurations table also gives the same rule applied to the median cost across replications "
+         "(\"median rule\"), which a single replication cannot move; the claims below use the mean rule.\n"
       << "- **\"Approximately trial k\"**: our trial matches if within +-"
       << fixed(100.0 * o.claims.trial_tolerance_fraction, 0)
       << "% of the configuration's number of trials (+-5 of 50, +-10 of 100).\n"
