@@ -166,10 +166,12 @@ BOOST_AUTO_TEST_CASE(report_tables_from_fixture) {
   BOOST_TEST(contains(md, "| machine | (not recorded) |"));
 
   // Per-configuration trial numbers from the CSVs: first all in bounds,
-  // stabilisation, last trial with a replication out of bounds.
-  BOOST_TEST(contains(md, "| `double_integrator/cmac/uniform` | 3 | 20 | 20 | 200 | 4 | 4 | 3 |"));
-  BOOST_TEST(contains(md, "| `double_integrator/cmac/nonuniform` | 3 | 20 | 20 | 200 | 3 | 6 | 2 |"));
-  BOOST_TEST(contains(md, "| `pendulum/case_based/uniform` | 3 | 20 | 20 | 200 | 6 | 6 | 10 |"));
+  // stabilisation (mean rule, then median rule: the medians of the fixture
+  // are 4.5 then 3.5; 4.5, 4.1 then 3.1; 150 then 100), last trial with a
+  // replication out of bounds.
+  BOOST_TEST(contains(md, "| `double_integrator/cmac/uniform` | 3 | 20 | 20 | 200 | 4 | 4 | 4 | 3 |"));
+  BOOST_TEST(contains(md, "| `double_integrator/cmac/nonuniform` | 3 | 20 | 20 | 200 | 3 | 6 | 6 | 2 |"));
+  BOOST_TEST(contains(md, "| `pendulum/case_based/uniform` | 3 | 20 | 20 | 200 | 6 | 6 | 6 | 10 |"));
   // The summary's first_all_in_bounds_trial 7 disagrees with the CSV's 6.
   BOOST_TEST(contains(md, "pendulum/case_based/uniform: the runner's first_all_in_bounds_trial (7) differs"));
   // Reported at trial 20 rather than the paper's 50 / 100.
