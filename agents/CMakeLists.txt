@@ -1,6 +1,7 @@
 add_library(agents STATIC
   active_traces.h
   learned_state.h
+  mix64.h
   approximator.h
   candidate_actions.cpp candidate_actions.h
   cmac.cpp cmac.h

@@ -1,6 +1,7 @@
 #include "agents/cmac.h"
 
 #include "agents/learned_state.h"
+#include "agents/mix64.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,15 +36,6 @@ int parse_positive(const std::string& text, const std::string& what) {
   if (used != text.size() || text.empty() || v < 1)
     throw std::invalid_argument("cmac.tilings: " + what + " must be a positive integer (got '" + text + "')");
   return v;
-}
-
-std::uint64_t mix64(std::uint64_t x) {
-  x ^= x >> 33;
-  x *= 0xFF51AFD7ED558CCDULL;
-  x ^= x >> 33;
-  x *= 0xC4CEB9FE1A85EC53ULL;
-  x ^= x >> 33;
-  return x;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "agents/neighbour_grid.h"
 
+#include "agents/mix64.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,15 +15,6 @@ namespace {
 constexpr double kWidthMargin = 1.0 + 1e-9;
 constexpr double kCoordinateLimit = 1073741824.0;  // 2^30: cell coordinates fit in int32
 constexpr std::size_t kInitialCapacity = 64;       // hash slots, a power of two
-
-std::uint64_t mix64(std::uint64_t x) {
-  x ^= x >> 33;
-  x *= 0xFF51AFD7ED558CCDULL;
-  x ^= x >> 33;
-  x *= 0xC4CEB9FE1A85EC53ULL;
-  x ^= x >> 33;
-  return x;
-}
 
 }  // namespace
 

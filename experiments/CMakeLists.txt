@@ -11,6 +11,7 @@ add_library(experiments_lib STATIC
   lib/factory.cpp lib/factory.h
   lib/interrupt.cpp lib/interrupt.h
   lib/output_file.cpp lib/output_file.h
+  lib/paper_configurations.cpp lib/paper_configurations.h
   lib/progress.cpp lib/progress.h
   lib/results_io.cpp lib/results_io.h
   lib/runner.cpp lib/runner.h)

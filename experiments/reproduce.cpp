@@ -13,6 +13,7 @@
 #include "lib/cli.h"
 #include "lib/config.h"
 #include "lib/interrupt.h"
+#include "lib/paper_configurations.h"
 #include "lib/progress.h"
 #include "lib/results_io.h"
 #include "lib/runner.h"
@@ -21,27 +22,6 @@
 namespace po = boost::program_options;
 
 namespace {
-
-struct Entry {
-  const char* environment;
-  const char* approximator;  // the INI file is experiments/configs/<environment>_<approximator>.ini
-  const char* skewing;       // nullptr: not applicable (LQR)
-  std::string id() const {
-    return std::string(environment) + "/" + approximator + (skewing ? std::string("/") + skewing : "");
-  }
-  std::string config() const { return std::string(environment) + "_" + approximator + ".ini"; }
-};
-
-// Tables 6 and 7, in the paper's order.
-const Entry kEntries[] = {
-    {"double_integrator", "lqr", nullptr},
-    {"double_integrator", "cmac", "uniform"},           {"double_integrator", "cmac", "nonuniform"},
-    {"double_integrator", "instance_based", "uniform"}, {"double_integrator", "instance_based", "nonuniform"},
-    {"double_integrator", "case_based", "uniform"},     {"double_integrator", "case_based", "nonuniform"},
-    {"pendulum", "cmac", "uniform"},                    {"pendulum", "cmac", "nonuniform"},
-    {"pendulum", "instance_based", "uniform"},          {"pendulum", "instance_based", "nonuniform"},
-    {"pendulum", "case_based", "uniform"},              {"pendulum", "case_based", "nonuniform"},
-};
 
 std::string file_name(std::string id) {
   for (char& ch : id)
@@ -87,19 +67,12 @@ int main(int argc, char* argv[]) {
     rli::InterruptGuard interrupt;
     nlohmann::json configurations = nlohmann::json::array();
     std::vector<rli::ExperimentConfig> plan;
-    for (const Entry& e : kEntries) {
+    for (const rli::PaperConfiguration& e : rli::paper_configurations()) {
       if (!only.empty() && e.id().find(only) == std::string::npos) continue;
       std::vector<std::string> overrides{"--replications", std::to_string(replications), "--seed",
                                          std::to_string(seed), "--threads", std::to_string(threads)};
-      if (e.skewing != nullptr) overrides.insert(overrides.end(), {"--skewing", e.skewing});
       if (quick) overrides.insert(overrides.end(), {"--trials", "10", "--report_trial", "10"});
-      rli::ExperimentConfig c = rli::config_from_file(rli::config_dir() + "/" + e.config(), overrides);
-      if (c.approximator == "lqr") {  // one trial: it does not learn
-        c.trials = 1;
-        c.report_trial = 1;
-      }
-      if (c.id() != e.id()) throw std::runtime_error(e.config() + " configures " + c.id() + ", expected " + e.id());
-      plan.push_back(std::move(c));
+      plan.push_back(rli::load_paper_configuration(e, overrides));
     }
     if (plan.empty()) throw rli::cli::UsageError("--only " + only + " matches no configuration");
 

@@ -30,6 +30,7 @@
 #include "bench/bench_agents.h"
 #include "lib/cli.h"
 #include "lib/config.h"
+#include "lib/paper_configurations.h"
 #include "lib/factory.h"
 #include "lib/runner.h"
 
@@ -162,60 +163,18 @@ bool parse_options(int argc, char* argv[], Options& o) {
   return true;
 }
 
-// The configurations of Tables 6 and 7 (as in experiments/reproduce.cpp).
-struct Entry {
-  const char* environment;
-  const char* approximator;
-  const char* skewing;  // nullptr: LQR
-  std::string id() const {
-    return std::string(environment) + "/" + approximator + (skewing ? std::string("/") + skewing : "");
-  }
-  std::string file() const { return rli::config_dir() + "/" + environment + "_" + approximator + ".ini"; }
-};
-
-const Entry kEntries[] = {
-    {"double_integrator", "lqr", nullptr},
-    {"double_integrator", "cmac", "uniform"},           {"double_integrator", "cmac", "nonuniform"},
-    {"double_integrator", "instance_based", "uniform"}, {"double_integrator", "instance_based", "nonuniform"},
-    {"double_integrator", "case_based", "uniform"},     {"double_integrator", "case_based", "nonuniform"},
-    {"pendulum", "cmac", "uniform"},                    {"pendulum", "cmac", "nonuniform"},
-    {"pendulum", "instance_based", "uniform"},          {"pendulum", "instance_based", "nonuniform"},
-    {"pendulum", "case_based", "uniform"},              {"pendulum", "case_based", "nonuniform"},
-};
+// The configurations of Tables 6 and 7 (lib/paper_configurations.h).
+using Entry = rli::PaperConfiguration;
 
 // Loads an entry's configuration, or explains why it is not available.
-// With `provisional`, a memory-based entry whose configuration file does not
-// exist yet is measured with the environment's CMAC file (environment and
-// SARSA settings) and the approximator's default parameters; *provisional
-// tells whether that happened.
-bool load_entry(const Entry& e, const std::vector<std::string>& extra, rli::ExperimentConfig& c, std::string& why,
-                bool provisional = false, bool* was_provisional = nullptr) {
-  if (was_provisional != nullptr) *was_provisional = false;
-  const std::string approximator = e.approximator;
-  if (provisional && !std::filesystem::exists(e.file()) &&
-      (approximator == "instance_based" || approximator == "case_based")) {
-#ifdef RLI_BENCH_MEMORY
-    Entry cmac{e.environment, "cmac", e.skewing};
-    if (!load_entry(cmac, extra, c, why)) return false;
-    c.approximator = approximator;
-    if (was_provisional != nullptr) *was_provisional = true;
-    return true;
-#endif
-  }
-  if (!std::filesystem::exists(e.file())) {
-    why = "no configuration file " + e.file();
-    return false;
-  }
-  std::vector<std::string> overrides = extra;
-  if (e.skewing != nullptr) overrides.insert(overrides.end(), {"--skewing", e.skewing});
+bool load_entry(const Entry& e, const std::vector<std::string>& extra, rli::ExperimentConfig& c, std::string& why) {
   try {
-    c = rli::config_from_file(e.file(), overrides);
+    c = rli::load_paper_configuration(e, extra);
     (void)rli::make_agent(c, 0);  // is the approximator built?
   } catch (const std::exception& ex) {
     why = ex.what();
     return false;
   }
-  if (c.approximator == "lqr") c.trials = 1;
   return true;
 }
 
@@ -250,7 +209,6 @@ struct Measurement {
   double ns_per_step = 0.0;
   std::int64_t steps_timed = 0;  // decision steps per repetition
   std::size_t cases = 0;         // memory size after the warm-up
-  bool provisional = false;      // no configuration file: default parameters
   double value_ns = 0.0, search_ns = 0.0, update_ns = 0.0;
   int warmup = 0, timed = 0, repeats = 0;
 };
@@ -357,7 +315,6 @@ json to_json(const Measurement& m) {
           {"ns_per_decision_step", m.ns_per_step},
           {"steps_per_repetition", m.steps_timed},
           {"cases_after_warmup", m.cases},
-          {"provisional_parameters", m.provisional},
           {"value_ns", m.value_ns},
           {"search_ns", m.search_ns},
           {"update_ns", m.update_ns},
@@ -402,7 +359,7 @@ ReproductionRun time_reproduction(int threads, const Options& o, std::vector<std
                                  std::to_string(threads)};
   if (o.smoke) extra.insert(extra.end(), {"--trials", "3", "--report_trial", "3"});
   std::vector<rli::ExperimentConfig> plan;
-  for (const Entry& e : kEntries) {
+  for (const Entry& e : rli::paper_configurations()) {
     if (!o.only.empty() && e.id().find(o.only) == std::string::npos) continue;
     rli::ExperimentConfig c;
     std::string why;
@@ -436,20 +393,18 @@ int run(const Options& o) {
   std::printf("bench: %s run, warm-up %d trials, %d timed trials x %d repetitions (medians)%s\n",
               o.smoke ? "smoke" : "full", o.warmup, o.timed, o.repeats, o.smoke ? "; figures are not meaningful" : "");
   std::fflush(stdout);
-  for (const Entry& e : kEntries) {
+  for (const Entry& e : rli::paper_configurations()) {
     if (e.skewing == nullptr) continue;  // LQR learns nothing
     if (!o.only.empty() && e.id().find(o.only) == std::string::npos) continue;
     rli::ExperimentConfig c;
     std::string why;
-    bool provisional = false;
-    if (!load_entry(e, extra, c, why, true, &provisional)) {
+    if (!load_entry(e, extra, c, why)) {
       unavailable.push_back(e.id());
       unavailable_json.push_back({{"id", e.id()}, {"reason", why}});
       continue;
     }
     const bool known = rli::bench::for_each_variant(c, [&](const std::string& variant, auto make) {
       results.push_back(measure(c, variant, make, o));
-      results.back().provisional = provisional;
       const Measurement& m = results.back();
       std::fprintf(stderr, "  %-40s %-5s %12.0f steps/s\n", m.id.c_str(), m.variant.c_str(), m.steps_per_second);
     });
@@ -465,7 +420,7 @@ int run(const Options& o) {
   json ratios = json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
     const Measurement& m = results[i];
-    std::printf("%-40s %-6s %12.0f %10.1f %10.1f %11.1f %11.1f %8zu\n", (m.id + (m.provisional ? " *" : "")).c_str(), m.variant.c_str(),
+    std::printf("%-40s %-6s %12.0f %10.1f %10.1f %11.1f %11.1f %8zu\n", m.id.c_str(), m.variant.c_str(),
                 m.steps_per_second, m.ns_per_step, m.value_ns, m.search_ns, m.update_ns, m.cases);
     if (m.variant == "naive" && i > 0 && results[i - 1].id == m.id && results[i - 1].variant == "fast") {
       const Measurement& f = results[i - 1];
@@ -485,9 +440,6 @@ int run(const Options& o) {
   }
   std::printf("(speedup = naive time / fast time; value = one Q evaluation, search = one one-step search over all\n"
               " candidates, update = visit + update of one step; cases = memory size after the warm-up)\n");
-  if (std::any_of(results.begin(), results.end(), [](const Measurement& m) { return m.provisional; }))
-    std::printf("* no configuration file yet: the environment's CMAC file (SARSA settings) and the approximator's\n"
-                "  default parameters (Tables 2, 3)\n");
   if (!unavailable.empty()) {
     std::printf("not measured (not available in this build):");
     for (const auto& u : unavailable) std::printf(" %s", u.c_str());

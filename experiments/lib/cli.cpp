@@ -1,6 +1,8 @@
 #include "lib/cli.h"
 
+#include <cmath>
 #include <exception>
+#include <sstream>
 #include <iostream>
 
 namespace po = boost::program_options;
@@ -23,6 +25,28 @@ int guarded_main(const std::string& name, const std::function<int()>& body) {
     std::cerr << name << ": error: " << e.what() << "\n";
     return 1;
   }
+}
+
+bool parse_number_list(const std::string& text, std::vector<double>& out, std::string& bad_item) {
+  out.clear();
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && item[used] == ' ') ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v)) {
+      bad_item = item;
+      return false;
+    }
+    out.push_back(v);
+  }
+  return true;
 }
 
 bool parse_command_line(int argc, char* argv[], const po::options_description& options, po::variables_map& vm) {

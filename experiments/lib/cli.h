@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace rli::cli {
 
@@ -22,6 +23,10 @@ int guarded_main(const std::string& name, const std::function<int()>& body);
 // Unknown options and malformed values raise UsageError.
 bool parse_command_line(int argc, char* argv[], const boost::program_options::options_description& options,
                         boost::program_options::variables_map& vm);
+
+// Parses "a,b,c" into finite numbers (spaces after a number allowed).
+// Returns false, with the offending item in bad_item, on a malformed one.
+bool parse_number_list(const std::string& text, std::vector<double>& out, std::string& bad_item);
 
 template <class T>
 void require_range(const std::string& option, T value, T lo, T hi) {

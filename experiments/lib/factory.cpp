@@ -1,5 +1,6 @@
 #include "lib/factory.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -28,21 +29,19 @@ namespace {
 
 std::vector<double> parse_exponents(const std::string& text, std::size_t n) {
   std::vector<double> k;
-  std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
+  const bool ok = cli::parse_number_list(text, k, item);
+  if (ok)  // every item is a number: name the first one that is not > 0, as written
+    for (std::size_t i = 0, start = 0; i < k.size(); ++i) {
+      const std::size_t end = std::min(text.find(',', start), text.size());
+      if (!(k[i] > 0.0)) {
+        item = text.substr(start, end - start);
+        break;
+      }
+      start = end + 1;
     }
-    while (used < item.size() && item[used] == ' ') ++used;
-    if (used == 0 || used != item.size() || !(v > 0.0))
-      throw cli::UsageError("skew_exponents: '" + item + "' is not accepted; accepted: numbers > 0, comma-separated");
-    k.push_back(v);
-  }
+  if (!ok || !item.empty())
+    throw cli::UsageError("skew_exponents: '" + item + "' is not accepted; accepted: numbers > 0, comma-separated");
   if (k.size() != n)
     throw cli::UsageError("skew_exponents = " + text + " needs " + std::to_string(n) +
                           " values (one per state variable and the action)");

@@ -1,5 +1,7 @@
 #include "lib/memory_agents.h"
 
+#include "lib/cli.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -42,23 +44,11 @@ std::string show_double(double v) {
 std::vector<double> parse_metric(const std::string& text) {
   std::vector<double> m;
   if (text.empty() || text == "identity") return m;
-  std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && item[used] == ' ') ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw std::invalid_argument("case.metric: '" + item +
-                                  "' is not accepted; accepted: the matrix M row by row as comma-separated numbers "
-                                  "(e.g. 1,1,-1.75,1.75), or identity");
-    m.push_back(v);
-  }
+  if (!cli::parse_number_list(text, m, item))
+    throw std::invalid_argument("case.metric: '" + item +
+                                "' is not accepted; accepted: the matrix M row by row as comma-separated numbers "
+                                "(e.g. 1,1,-1.75,1.75), or identity");
   return m;
 }
 
