@@ -101,6 +101,12 @@ expect 2 "config file 'duplicate_key2.ini': option 'sarsa.alpha' cannot be speci
 printf '[[garbage\n' >bad_line.ini
 expect 2 "config file 'bad_line.ini': the options configuration file contains an invalid line '\[\[garbage' $R" \
   --config bad_line.ini
+# a value holding one of program_options' own placeholders (found by fuzzing:
+# formatting its error message looped forever)
+printf 'trials = %%value%%\n' >placeholder.ini
+expect 2 "config file 'placeholder.ini', line 1: the character '%' is not accepted in option names or values $R" \
+  --config placeholder.ini
+expect 2 "argument '%value%': the character '%' is not accepted in option names or values $R" --trials '%value%'
 printf 'trials = 0\n' >out_of_range.ini
 expect 2 "trials = 0 is not accepted; accepted: 1 to 100000000 $R" --config out_of_range.ini
 # missing config file, or a folder given as one

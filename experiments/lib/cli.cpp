@@ -27,6 +27,15 @@ int guarded_main(const std::string& name, const std::function<int()>& body) {
   }
 }
 
+void reject_percent(const std::string& where, const std::string& text) {
+  if (text.find('%') != std::string::npos)
+    throw UsageError(where + ": the character '%' is not accepted in option names or values");
+}
+
+void reject_percent(int argc, char* argv[]) {
+  for (int i = 1; i < argc; ++i) reject_percent("argument '" + std::string(argv[i]) + "'", argv[i]);
+}
+
 bool parse_number_list(const std::string& text, std::vector<double>& out, std::string& bad_item) {
   out.clear();
   std::stringstream in(text);
@@ -50,6 +59,7 @@ bool parse_number_list(const std::string& text, std::vector<double>& out, std::s
 }
 
 bool parse_command_line(int argc, char* argv[], const po::options_description& options, po::variables_map& vm) {
+  reject_percent(argc, argv);
   po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
   if (vm.count("help")) {
     std::cout << options << "\n";

@@ -24,6 +24,13 @@ int guarded_main(const std::string& name, const std::function<int()>& body);
 bool parse_command_line(int argc, char* argv[], const boost::program_options::options_description& options,
                         boost::program_options::variables_map& vm);
 
+// Boost.program_options 1.74 loops forever formatting an error about a value
+// that contains one of its own placeholders ("%value%", found by fuzzing), so
+// a '%' is refused before parsing: in an argument (where names the argument)
+// or in a line of a configuration file (where names file and line).
+void reject_percent(const std::string& where, const std::string& text);
+void reject_percent(int argc, char* argv[]);
+
 // Parses "a,b,c" into finite numbers (spaces after a number allowed).
 // Returns false, with the offending item in bad_item, on a malformed one.
 bool parse_number_list(const std::string& text, std::vector<double>& out, std::string& bad_item);

@@ -170,8 +170,16 @@ void parse_file(const std::string& path, const po::options_description& options,
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw cli::UsageError("config file '" + path + "' is a folder; accepted: an INI file");
-  std::ifstream in(path);
-  if (!in) throw cli::UsageError("cannot read config file '" + path + "'");
+  std::ifstream file(path);
+  if (!file) throw cli::UsageError("cannot read config file '" + path + "'");
+  std::stringstream in;
+  in << file.rdbuf();
+  {
+    std::istringstream lines(in.str());
+    std::string line;
+    for (int n = 1; std::getline(lines, line); ++n)
+      cli::reject_percent("config file '" + path + "', line " + std::to_string(n), line.substr(0, line.find('#')));
+  }
   try {
     po::store(po::parse_config_file(in, options, /*allow_unregistered=*/false), vm);
   } catch (const po::error& e) {
@@ -214,6 +222,7 @@ bool load_config(int argc, char* argv[], const std::string& program, const std::
   po::options_description all = experiment_options(c);
   all.add(top);
   po::variables_map vm;
+  cli::reject_percent(argc, argv);
   try {
     po::store(po::command_line_parser(argc, argv).options(all).run(), vm);
   } catch (const po::error& e) {
@@ -240,6 +249,7 @@ ExperimentConfig config_from_file(const std::string& path, const std::vector<std
   ExperimentConfig c;
   po::options_description all = experiment_options(c);
   po::variables_map vm;
+  for (const auto& o : overrides) cli::reject_percent("argument '" + o + "'", o);
   try {
     po::store(po::command_line_parser(overrides).options(all).run(), vm);
   } catch (const po::error& e) {
