@@ -4,12 +4,15 @@
 # committed seed corpus (test/fuzz/corpus/<target>/). Exits non-zero when a
 # target crashes, leaks, trips a sanitizer or throws an undocumented
 # exception; the input that did it is left in build-fuzz/artifacts/.
-#   FUZZ_SECONDS=60 JOBS=1 test/fuzz/run.sh [target ...]
+#   FUZZ_SECONDS=60 FUZZ_SEED=1 JOBS=1 test/fuzz/run.sh [target ...]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${FUZZ_BUILD:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
+# A fixed seed makes a CI run repeatable: the same mutations in the same order
+# (FUZZ_SEED=0 lets libFuzzer pick one).
+seed=${FUZZ_SEED:-1}
 jobs=${JOBS:-1}
 cxx=${FUZZ_CXX:-$(command -v clang++-14 || command -v clang++ || true)}
 if [[ -z $cxx ]]; then
@@ -38,7 +41,7 @@ for target in "${targets[@]}"; do
   echo "== $target: ${seconds} s from $(find "$corpus" -type f | wc -l) seed inputs"
   start=$(date +%s)
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$build/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+    "$build/$target" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
     -print_final_stats=1 -artifact_prefix="$artifacts" "${dict[@]}" "$work" "$corpus" >"$build/$target.log" 2>&1; then
     echo "== $target: no crash in $(($(date +%s) - start)) s; $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$build/$target.log" || true)"
   else
