@@ -123,16 +123,6 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   weights_.reserve(256);
 }
 
-template <class F>
-void CaseBased::for_each_candidate_case(const double* z, F&& f) const {
-  if (grid_) {
-    grid_->for_each_candidate(z, f);
-  } else {
-    const auto n = static_cast<std::uint32_t>(num_cases_);
-    for (std::uint32_t i = 0; i < n; ++i) f(i);
-  }
-}
-
 double CaseBased::state_distance2(const double* c, const double* z) const {
   const std::size_t S = state_size_;
   double dz[NeighbourGrid::kMaxDimensions];
@@ -170,7 +160,7 @@ void CaseBased::action_weights(double u, double* w) const {
 
 void CaseBased::gather(const double* z, double radius2) const {
   near_.clear();
-  for_each_candidate_case(z, [&](std::uint32_t i) {
+  for_each_candidate_case(grid_, static_cast<std::uint32_t>(num_cases_), z, [&](std::uint32_t i) {
     const double d2 = state_distance2(&coords_[i * state_size_], z);
     if (d2 <= radius2) near_.push_back({i, d2});
   });

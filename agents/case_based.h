@@ -128,8 +128,6 @@ class CaseBased {
   double metric_lower_bound() const { return sigma_min_; }
 
  private:
-  template <class F>
-  void for_each_candidate_case(const double* z, F&& f) const;
   double state_distance2(const double* c, const double* z) const;  // (d^x)^2
   // w^u_j(u) = K^u(d^u_j) / sum_l K^u(d^u_l), u in search coordinates.
   void action_weights(double u, double* w) const;

@@ -75,16 +75,6 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
   weights_.reserve(256);
 }
 
-template <class F>
-void InstanceBased::for_each_candidate_case(const double* z, F&& f) const {
-  if (grid_) {
-    grid_->for_each_candidate(z, f);
-  } else {
-    const auto n = static_cast<std::uint32_t>(values_.size());
-    for (std::uint32_t i = 0; i < n; ++i) f(i);
-  }
-}
-
 double InstanceBased::state_distance2(const double* c, const double* z) const {
   double d2 = 0.0;
   for (std::size_t k = 0; k < state_size_; ++k) {
@@ -107,7 +97,7 @@ double InstanceBased::full_distance2(const double* c, const double* z, double st
 
 void InstanceBased::gather(const double* z, double radius2, bool state_only) const {
   near_.clear();
-  for_each_candidate_case(z, [&](std::uint32_t i) {
+  for_each_candidate_case(grid_, static_cast<std::uint32_t>(values_.size()), z, [&](std::uint32_t i) {
     const double* c = &coords_[i * dims_];
     const double ds2 = state_distance2(c, z);
     const double d2 = state_only ? ds2 : full_distance2(c, z, ds2);

@@ -103,8 +103,6 @@ class InstanceBased {
   const InstanceBasedParameters& parameters() const { return parameters_; }
 
  private:
-  template <class F>
-  void for_each_candidate_case(const double* z, F&& f) const;
   double state_distance2(const double* c, const double* z) const;
   double full_distance2(const double* c, const double* z, double state_d2) const;
   // near_ = the cases within radius2 of z (whole point, or its state part

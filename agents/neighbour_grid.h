@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace rli {
@@ -112,5 +113,16 @@ class NeighbourGrid {
   std::uint64_t mask_ = 0;
   std::vector<std::uint32_t> next_;  // per point: the next point of its cell
 };
+
+// Calls f(i) for every case that may lie within the grid's radius of q, or,
+// without a grid (the brute-force search), for every one of the `count` cases.
+template <class F>
+void for_each_candidate_case(const std::optional<NeighbourGrid>& grid, std::uint32_t count, const double* q, F&& f) {
+  if (grid) {
+    grid->for_each_candidate(q, f);
+  } else {
+    for (std::uint32_t i = 0; i < count; ++i) f(i);
+  }
+}
 
 }  // namespace rli
