@@ -1,6 +1,7 @@
 #include "agents/case_based.h"
 
 #include "agents/learned_state.h"
+#include "agents/state_action_space.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -48,6 +49,19 @@ void CaseBasedParameters::validate() const {
   const std::size_t limit = std::min<std::size_t>(kMaxCasesLimit, 0xFFFFFFFEu / static_cast<std::size_t>(actions + 1));
   if (max_cases < 1 || max_cases > limit) bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(limit));
 }
+
+CaseBasedParameters CaseBasedParameters::paper_text() {
+  CaseBasedParameters p;
+  p.kernel = KernelForm::exp_d2_tau2;
+  p.threshold = ThresholdMode::distance;
+  p.scaling = DistanceScaling::raw;
+  p.wrap_periodic = false;
+  return p;
+}
+
+CaseBased::CaseBased(CaseBasedParameters parameters, const StateActionSpace& space)
+    : CaseBased(std::move(parameters), space.skewed_ranges(), space.state_size(), space.skewed_candidates(),
+                space.action_skewing()) {}
 
 CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
                      std::vector<double> candidates, SkewingFunction action_skewing)

@@ -64,20 +64,32 @@ struct CaseBasedParameters {
   ActionPlacement action_placement = ActionPlacement::endpoints;  // "6 equally spaced in [a_min, a_max]"
   ActionSpacing action_spacing = ActionSpacing::skewed;
   std::vector<double> metric = {1.0, 1.0, -1.75, 1.75};  // M, row-major, state x state; empty: identity
-  KernelForm kernel = KernelForm::exp_d2_tau2;            // for both K^x and K^u
-  ThresholdMode threshold = ThresholdMode::distance;      // tau_d, tau_k^x compared with d^x (or its square)
-  DistanceScaling scaling = DistanceScaling::raw;         // raw (skewed) variables, or range-normalised
-  bool wrap_periodic = false;                             // minimum-image differences on periodic variables
+  // The defaults are the reading the paper's configs use (doc/MEMORY_BASED.md);
+  // paper_text() is the text's literal reading.
+  KernelForm kernel = KernelForm::exp_d2_tau;             // for K^x and K^u: exp(-d^2/tau) (the text: exp(-d^2/tau^2))
+  ThresholdMode threshold = ThresholdMode::squared;       // tau_d, tau_k^x compared with (d^x)^2 (the text: with d^x)
+  DistanceScaling scaling = DistanceScaling::range;       // range-normalised variables (the text: raw)
+  bool wrap_periodic = true;                              // minimum-image differences on periodic variables
   NewCaseValue initial_value = NewCaseValue::zero;        // 0, or the current estimate (Q_i = A, Q_ij = B_j)
   CaseAddition addition = CaseAddition::before;
   ActionTrace action_trace = ActionTrace::printed;        // eq. 23 as printed
   std::size_t max_cases = 100000;
   NeighbourSearch search = NeighbourSearch::grid;         // grid (over the state) | brute
   void validate() const;  // throws std::invalid_argument naming the parameter
+
+  // Section 3.3.3 read literally: exp(-d^2/tau^2), d compared with tau,
+  // raw variables, no wrapping.
+  static CaseBasedParameters paper_text();
 };
+
+class StateActionSpace;
 
 class CaseBased {
  public:
+  using Parameters = CaseBasedParameters;
+  // Over a state-action space: its skewed ranges and candidates, and the
+  // action's skewing function (for action_spacing = raw).
+  CaseBased(CaseBasedParameters parameters, const StateActionSpace& space);
   // `ranges`: the state variables and the one action variable in the
   // coordinates the approximator sees (after skewing); `candidates`: the
   // candidate actions of the one-step search in the same coordinates.

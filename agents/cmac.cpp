@@ -2,6 +2,7 @@
 
 #include "agents/learned_state.h"
 #include "agents/mix64.h"
+#include "agents/state_action_space.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,77 +12,32 @@
 
 namespace rli {
 
-namespace {
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(s);
-  while (std::getline(in, item, sep)) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    out.push_back(b == std::string::npos ? std::string() : item.substr(b, e - b + 1));
-  }
-  return out;
+std::vector<TilingGroup> CmacParameters::paper_layout(std::size_t state_size, std::size_t action_size, int intervals,
+                                                     int tilings) {
+  if (intervals < 1) throw std::invalid_argument("intervals must be >= 1");
+  if (tilings < 2) throw std::invalid_argument("tilings must be >= 2");
+  std::vector<std::size_t> all(state_size + action_size), state(state_size);
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  for (std::size_t i = 0; i < state_size; ++i) state[i] = i;
+  std::vector<TilingGroup> groups;
+  groups.push_back({tilings, all, std::vector<int>(all.size(), intervals)});
+  groups.push_back({tilings, state, std::vector<int>(state.size(), intervals)});
+  for (std::size_t i = 0; i < state_size; ++i) groups.push_back({tilings / 2, {i}, {intervals}});
+  return groups;
 }
 
-int parse_positive(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  int v = 0;
-  try {
-    v = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || v < 1)
-    throw std::invalid_argument("cmac.tilings: " + what + " must be a positive integer (got '" + text + "')");
-  return v;
+namespace {
+
+CmacParameters with_layout(CmacParameters p, const StateActionSpace& space) {
+  if (p.groups.empty()) p.groups = CmacParameters::paper_layout(space.state_size(), 1, p.intervals);
+  return p;
 }
 
 }  // namespace
 
-std::vector<TilingGroup> parse_tiling_groups(const std::string& spec, const std::vector<std::string>& names,
-                                             int intervals) {
-  if (intervals < 1) throw std::invalid_argument("cmac.intervals must be >= 1");
-  std::vector<TilingGroup> groups;
-  for (const std::string& g : split(spec, ';')) {
-    if (g.empty()) continue;
-    const auto colon = g.find(':');
-    if (colon == std::string::npos)
-      throw std::invalid_argument("cmac.tilings: group '" + g + "' must read COUNT:VAR,VAR,...");
-    TilingGroup group;
-    group.tilings = parse_positive(g.substr(0, colon), "the number of tilings");
-    for (const std::string& v : split(g.substr(colon + 1), ',')) {
-      std::string name = v;
-      int n = intervals;
-      if (const auto slash = v.find('/'); slash != std::string::npos) {
-        name = v.substr(0, slash);
-        n = parse_positive(v.substr(slash + 1), "the intervals of '" + name + "'");
-      }
-      const auto it = std::find(names.begin(), names.end(), name);
-      if (it == names.end()) {
-        std::string known;
-        for (const auto& k : names) known += (known.empty() ? "" : ", ") + k;
-        throw std::invalid_argument("cmac.tilings: no variable '" + name + "' (variables: " + known + ")");
-      }
-      const auto idx = static_cast<std::size_t>(it - names.begin());
-      if (std::find(group.variables.begin(), group.variables.end(), idx) != group.variables.end())
-        throw std::invalid_argument("cmac.tilings: variable '" + name + "' twice in group '" + g + "'");
-      group.variables.push_back(idx);
-      group.intervals.push_back(n);
-    }
-    if (group.variables.empty()) throw std::invalid_argument("cmac.tilings: group '" + g + "' lists no variable");
-    groups.push_back(std::move(group));
-  }
-  if (groups.empty()) throw std::invalid_argument("cmac.tilings: no tiling group given");
-  return groups;
-}
-
-TileOffsets parse_tile_offsets(const std::string& name) {
-  if (name == "uniform") return TileOffsets::uniform;
-  if (name == "asymmetric") return TileOffsets::asymmetric;
-  throw std::invalid_argument("cmac.offsets must be 'uniform' or 'asymmetric' (got '" + name + "')");
-}
+Cmac::Cmac(CmacParameters parameters, const StateActionSpace& space)
+    : Cmac(with_layout(std::move(parameters), space), space.skewed_ranges(), space.state_size(),
+           space.skewed_candidates()) {}
 
 Cmac::Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
            std::vector<double> candidates)

@@ -36,30 +36,39 @@ struct TilingGroup {
   std::vector<int> intervals;          // one per variable
 };
 
-// Parses "12:p,v,a;12:p,v;6:p;6:v" against variable names; every variable
-// gets `intervals` intervals unless written "p/10". Throws on bad input.
-std::vector<TilingGroup> parse_tiling_groups(const std::string& spec, const std::vector<std::string>& names,
-                                             int intervals);
-
 enum class TileOffsets { uniform, asymmetric };
-TileOffsets parse_tile_offsets(const std::string& name);
 
 struct CmacParameters {
+  // The tilings; empty: Table 1's layout over the space (paper_layout below)
+  // with `intervals` intervals per variable.
   std::vector<TilingGroup> groups;
+  int intervals = 12;             // intervals per variable of the default layout (Tables 1, 4)
   TileOffsets offsets = TileOffsets::uniform;
   std::size_t memory_size = 0;    // 0: one weight per tile; > 0: hash tiles into this many weights
-  bool wrap_periodic = false;     // tile periodic variables cyclically (the pendulum's angle)
+  bool wrap_periodic = true;      // tile periodic variables cyclically (the pendulum's angle; the configs' reading)
   double initial_weight = 0.0;
+
+  // Table 1's layout, generalised: `tilings` tilings over every variable,
+  // as many over the state variables, and tilings/2 over each state variable
+  // alone (12:p,v,a;12:p,v;6:p;6:v for the double integrator).
+  static std::vector<TilingGroup> paper_layout(std::size_t state_size, std::size_t action_size, int intervals = 12,
+                                               int tilings = 12);
 };
+
+class StateActionSpace;
 
 class Cmac {
  public:
+  using Parameters = CmacParameters;
   // `ranges`: every variable of the point (state variables, then action
   // variables), in the coordinates the CMAC sees (after skewing).
   // `candidates`: the action part of each candidate point of the one-step
   // search, row after row (candidates.size() = count * action variables).
   Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
        std::vector<double> candidates);
+  // Over a state-action space: its skewed ranges and candidates, and Table
+  // 1's layout when parameters.groups is empty.
+  Cmac(CmacParameters parameters, const StateActionSpace& space);
 
   std::size_t num_tilings() const { return state_tilings_.size() + action_tilings_.size(); }
   std::size_t num_weights() const { return weights_.size(); }

@@ -1,6 +1,7 @@
 #include "agents/instance_based.h"
 
 #include "agents/learned_state.h"
+#include "agents/state_action_space.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,18 @@ void InstanceBasedParameters::validate() const {
   if (max_cases < 1 || max_cases > kMaxCasesLimit)
     bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(kMaxCasesLimit));
 }
+
+InstanceBasedParameters InstanceBasedParameters::paper_text() {
+  InstanceBasedParameters p;
+  p.kernel = KernelForm::exp_d2_tau2;
+  p.threshold = ThresholdMode::distance;
+  p.scaling = DistanceScaling::raw;
+  p.wrap_periodic = false;
+  return p;
+}
+
+InstanceBased::InstanceBased(InstanceBasedParameters parameters, const StateActionSpace& space)
+    : InstanceBased(std::move(parameters), space.skewed_ranges(), space.state_size(), space.skewed_candidates()) {}
 
 InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<VariableRange> ranges,
                              std::size_t state_size, std::vector<double> candidates)

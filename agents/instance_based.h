@@ -44,19 +44,31 @@ namespace rli {
 struct InstanceBasedParameters {
   double tau_d = 0.06;   // density threshold: a case is added when d_min > tau_d (Table 2)
   double tau_k = 0.06;   // smoothing parameter: neighbours d <= tau_k, kernel width (Table 2)
-  KernelForm kernel = KernelForm::exp_d2_tau2;        // exp(-d^2/tau^2): text; Table 2 prints exp(-d^2/tau)
-  ThresholdMode threshold = ThresholdMode::distance;  // tau_d, tau_k compared with d (or with d^2)
-  DistanceScaling scaling = DistanceScaling::raw;     // distances on raw (skewed) variables, or range-normalised
-  bool wrap_periodic = false;                         // minimum-image differences on periodic variables
+  // The defaults are the reading the paper's configs use (Table 2's kernel,
+  // squared thresholds, range-normalised distances: doc/MEMORY_BASED.md);
+  // paper_text() is the text's literal reading, which does not learn.
+  KernelForm kernel = KernelForm::exp_d2_tau;         // exp(-d^2/tau) as Table 2 prints; the text: exp(-d^2/tau^2)
+  ThresholdMode threshold = ThresholdMode::squared;   // tau_d, tau_k compared with d^2 (the text: with d)
+  DistanceScaling scaling = DistanceScaling::range;   // range-normalised distances (the text: raw variables)
+  bool wrap_periodic = true;                          // minimum-image differences on periodic variables
   NewCaseValue initial_value = NewCaseValue::zero;    // a new case's Q: 0 or the current estimate
   CaseAddition addition = CaseAddition::before;       // new case among the visit's neighbours, or not
   std::size_t max_cases = 100000;                     // memory bound
   NeighbourSearch search = NeighbourSearch::grid;     // grid over the state variables | brute
   void validate() const;  // throws std::invalid_argument naming the parameter
+
+  // Section 3.3.3 read literally: exp(-d^2/tau^2), d compared with tau,
+  // distances on the raw variables, no wrapping.
+  static InstanceBasedParameters paper_text();
 };
+
+class StateActionSpace;
 
 class InstanceBased {
  public:
+  using Parameters = InstanceBasedParameters;
+  // Over a state-action space: its skewed ranges and candidates.
+  InstanceBased(InstanceBasedParameters parameters, const StateActionSpace& space);
   // `ranges`: every variable of the point in the coordinates the
   // approximator sees (after skewing); `candidates`: the action part of
   // every candidate point of the one-step search, row after row.

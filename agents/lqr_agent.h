@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 
 #include "agents/riccati.h"
-#include "rlinterface/agent.h"
+#include "agents/learning_agent.h"
 #include "rlinterface/real_vector.h"
 
 namespace rli {
@@ -22,7 +22,7 @@ struct LqrParameters {
   static LqrParameters double_integrator();
 };
 
-class LqrAgent final : public Agent {
+class LqrAgent final : public LearningAgent {  // it learns nothing: the defaults
  public:
   explicit LqrAgent(LqrParameters parameters);
 

@@ -1,6 +1,6 @@
 #pragma once
-// The straightforward CMAC: the baseline the benchmark suite (issue 6,
-// experiments/bench) measures the fast Cmac against, and the reference the
+// The straightforward CMAC: the baseline the benchmark suite
+// (experiments/bench) measures the fast Cmac against, and the reference the
 // equivalence test (test/test_naive_equivalence.cpp) checks it with.
 //
 // Same tilings, same weights, same arithmetic as Cmac, but none of its
@@ -21,11 +21,17 @@
 #include <vector>
 
 #include "agents/cmac.h"
+#include "agents/state_action_space.h"
 
 namespace rli {
 
 class NaiveCmac {
  public:
+  using Parameters = CmacParameters;
+  // Over a state-action space, as Cmac(parameters, space).
+  NaiveCmac(CmacParameters parameters, const StateActionSpace& space)
+      : NaiveCmac(parameters.groups.empty() ? with_paper_layout(parameters, space.state_size()) : parameters,
+                  space.skewed_ranges(), space.state_size(), space.skewed_candidates()) {}
   NaiveCmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::size_t state_size,
             std::vector<double> candidates)
       : cmac_(std::move(parameters), std::move(ranges), state_size, candidates),
@@ -35,6 +41,11 @@ class NaiveCmac {
         tiles_(cmac_.num_tilings()),
         point_(cmac_.point_size(), 0.0),
         trace_value_(1.0 / static_cast<double>(cmac_.num_tilings())) {}
+
+  static CmacParameters with_paper_layout(CmacParameters p, std::size_t state_size) {
+    p.groups = CmacParameters::paper_layout(state_size, 1, p.intervals);
+    return p;
+  }
 
   std::size_t num_tilings() const { return cmac_.num_tilings(); }
   std::size_t num_weights() const { return cmac_.num_weights(); }

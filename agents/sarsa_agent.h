@@ -17,6 +17,7 @@
 // allocation; the virtual Agent interface is crossed once per step.
 
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <memory>
 #include <sstream>
@@ -25,8 +26,9 @@
 #include <vector>
 
 #include "agents/approximator.h"
+#include "agents/learning_agent.h"
 #include "agents/skewing.h"
-#include "rlinterface/agent.h"
+#include "agents/state_action_space.h"
 #include "rlinterface/random.h"
 #include "rlinterface/real_vector.h"
 
@@ -49,30 +51,46 @@ class DivergenceError : public std::runtime_error {
 };
 
 template <StateActionApproximator Approximator>
-class SarsaAgent final : public Agent {
+class SarsaAgent final : public LearningAgent {
  public:
-  // `candidates`: the unskewed candidate actions (one-dimensional actions);
-  // the approximator was built with their skewed values in the same order.
-  // `skewing` has one function per variable of the point (state, then action).
-  SarsaAgent(SarsaParameters parameters, Approximator approximator, std::vector<double> candidates,
-             Skewing skewing, std::size_t state_size, double action_min, double action_max, Random random)
+  // The agent over `space` with an approximator built from its parameters
+  // in the space's skewed coordinates, so that the approximator, the
+  // candidates and the skewing cannot disagree:
+  //   SarsaAgent<Cmac> agent(sarsa, StateActionSpace(env.description()), CmacParameters{}, Random(seed));
+  template <class ApproximatorParameters>
+    requires std::constructible_from<Approximator, const ApproximatorParameters&, const StateActionSpace&>
+  SarsaAgent(SarsaParameters parameters, const StateActionSpace& space,
+             const ApproximatorParameters& approximator_parameters, Random random)
+      : SarsaAgent(parameters, space, Approximator(approximator_parameters, space), random) {}
+
+  // The agent with an approximator the caller built over
+  // space.skewed_ranges() and space.skewed_candidates() (in that order).
+  // Its number of candidates, and its point size when it reports one, are
+  // checked against the space; the rest is the caller's promise.
+  SarsaAgent(SarsaParameters parameters, const StateActionSpace& space, Approximator approximator, Random random)
       : parameters_(parameters),
         approximator_(std::move(approximator)),
-        candidates_(std::move(candidates)),
-        skewing_(std::move(skewing)),
-        state_size_(state_size),
-        action_min_(action_min),
-        action_max_(action_max),
+        candidates_(space.candidates()),
+        skewing_(space.skewing()),
+        state_size_(space.state_size()),
+        action_min_(space.action().lo),
+        action_max_(space.action().hi),
         random_(random),
         q_(candidates_.size()),
         ties_(candidates_.size()),
-        point_(state_size + 1),
-        next_point_(state_size + 1),
+        point_(space.size()),
+        next_point_(space.size()),
         gamma_lambda_(parameters.gamma * parameters.lambda) {
     parameters_.validate();
-    if (candidates_.empty() || approximator_.num_candidates() != candidates_.size())
-      throw std::invalid_argument("SarsaAgent: the approximator's candidates differ from the agent's");
-    if (skewing_.size() != state_size + 1) throw std::invalid_argument("SarsaAgent: one skewing function per variable");
+    if (approximator_.num_candidates() != candidates_.size())
+      throw std::invalid_argument("SarsaAgent: the approximator has " + std::to_string(approximator_.num_candidates()) +
+                                  " candidate actions, the space " + std::to_string(candidates_.size()));
+    if constexpr (requires(const Approximator& a) { a.point_size(); }) {
+      if (approximator_.point_size() != space.size())
+        throw std::invalid_argument("SarsaAgent: the approximator's points have " +
+                                    std::to_string(approximator_.point_size()) + " variables, the space " +
+                                    std::to_string(space.size()));
+    }
   }
 
   std::unique_ptr<Action> start_trial(const Sensation& s) override {
@@ -102,18 +120,25 @@ class SarsaAgent final : public Agent {
   Approximator& approximator() { return approximator_; }
   const Approximator& approximator() const { return approximator_; }
   const SarsaParameters& parameters() const { return parameters_; }
-  std::size_t num_cases() const { return approximator_.num_cases(); }
 
-  // The learned parameters (weights or cases), for --save-agent / --load-agent.
-  void save(std::ostream& out) const
-    requires SavableApproximator<Approximator>
-  {
-    approximator_.save(out);
+  // LearningAgent: the memory and the learned parameters (weights or cases).
+  std::size_t num_cases() const override { return approximator_.num_cases(); }
+  std::size_t cases_refused() const override {
+    if constexpr (requires(const Approximator& a) { a.cases_refused(); }) return approximator_.cases_refused();
+    return 0;
   }
-  void load(std::istream& in)
-    requires SavableApproximator<Approximator>
-  {
-    approximator_.load(in);
+  bool memory_full() const override {
+    if constexpr (requires(const Approximator& a) { a.memory_full(); }) return approximator_.memory_full();
+    return false;
+  }
+  bool savable() const override { return SavableApproximator<Approximator>; }
+  void save(std::ostream& out) const override {
+    if constexpr (SavableApproximator<Approximator>) approximator_.save(out);
+    else LearningAgent::save(out);
+  }
+  void load(std::istream& in) override {
+    if constexpr (SavableApproximator<Approximator>) approximator_.load(in);
+    else LearningAgent::load(in);
   }
 
  private:

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace rli {
 
@@ -67,6 +68,16 @@ VariableRange SkewingFunction::skewed_range(const VariableRange& range) const {
 
 void Skewing::apply(std::span<const double> in, std::span<double> out, std::size_t first) const {
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = functions_[first + i](in[i]);
+}
+
+Skewing Skewing::roots(const std::vector<double>& k, const std::vector<VariableRange>& ranges,
+                       SkewingFunction::Normalisation normalisation) {
+  if (k.size() != ranges.size())
+    throw std::invalid_argument("skewing: " + std::to_string(k.size()) + " exponents for " +
+                                std::to_string(ranges.size()) + " variables (one per state variable and the action)");
+  std::vector<SkewingFunction> f;
+  for (std::size_t i = 0; i < k.size(); ++i) f.push_back(SkewingFunction::root(k[i], ranges[i], normalisation));
+  return Skewing(std::move(f));
 }
 
 std::vector<VariableRange> Skewing::skewed_ranges(const std::vector<VariableRange>& ranges) const {

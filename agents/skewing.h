@@ -50,6 +50,11 @@ class Skewing {
   explicit Skewing(std::vector<SkewingFunction> functions) : functions_(std::move(functions)) {}
   // Identity on n variables.
   static Skewing uniform(std::size_t n) { return Skewing(std::vector<SkewingFunction>(n)); }
+  // The paper's non-uniform skewing: the signed k[i]-th root on variable i
+  // (state variables, then the action), e.g. k = {3, 2, 2} for the double
+  // integrator's p^(1/3), v^(1/2), a^(1/2). One exponent per range.
+  static Skewing roots(const std::vector<double>& k, const std::vector<VariableRange>& ranges,
+                       SkewingFunction::Normalisation normalisation = SkewingFunction::Normalisation::range);
 
   std::size_t size() const { return functions_.size(); }
   const SkewingFunction& operator[](std::size_t i) const { return functions_[i]; }

@@ -1,4 +1,4 @@
-add_library(environments STATIC
+rli_library(NAME rli_environments EXPORT_NAME environments SOURCES
   double_integrator.cpp double_integrator.h
   pendulum.cpp pendulum.h)
-target_link_libraries(environments PUBLIC rlinterface)
+target_link_libraries(rli_environments PUBLIC rli::rlinterface)

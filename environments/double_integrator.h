@@ -10,7 +10,7 @@
 // LQR figure of 1.4293 (Table 6, "Optimal").
 // The sensation is (p, v); the action (a), clipped to [a_min, a_max].
 
-#include "rlinterface/environment.h"
+#include "rlinterface/environment_description.h"
 #include "rlinterface/real_vector.h"
 #include "rlinterface/variable_range.h"
 
@@ -30,12 +30,17 @@ struct DoubleIntegratorParameters {
   void validate() const;
 };
 
-class DoubleIntegrator final : public Environment {
+class DoubleIntegrator final : public DescribedEnvironment {
  public:
   explicit DoubleIntegrator(DoubleIntegratorParameters parameters = {});
 
   std::unique_ptr<Sensation> start_trial() override;
   void step(const Action& a, std::unique_ptr<Sensation>& next_s, double& reward) override;
+  // The state variables and the action with their ranges (from the parameters).
+  EnvironmentDescription description() const override { return description_of(parameters_); }
+  static EnvironmentDescription description_of(const DoubleIntegratorParameters& p) {
+    return {{state_variable(0, p), state_variable(1, p)}, {action_variable(p)}};
+  }
 
   // The value-level transition behind step(): advances `x` = (p, v) by one
   // decision step under action `a` (clipped); returns the decision step's

@@ -10,9 +10,10 @@
 // the left Riemann sum over the decision step.
 // A trial fails when the angular velocity leaves its bound: |w| > w_bound by
 // default, or w > w_bound as the paper prints it (signed_bound = true).
-// The paper names no penalty for failing here; failure_penalty adds one.
+// The paper names no penalty for failing here; failure_penalty adds one
+// (2000 by default, the configs' reading; paper_text() has none).
 
-#include "rlinterface/environment.h"
+#include "rlinterface/environment_description.h"
 #include "rlinterface/real_vector.h"
 #include "rlinterface/variable_range.h"
 
@@ -30,17 +31,30 @@ struct PendulumParameters {
   double gravity = 9.8;          // g
   double omega_bound = 2.0 * 3.14159265358979323846;  // fails beyond this
   bool signed_bound = false;     // true: fail only when w > w_bound (the paper's literal text)
-  double failure_penalty = 0.0;  // extra cost on failing (none in the paper's text)
+  double failure_penalty = 2000.0;  // extra cost on failing: the configs' reading (doc/DECISIONS.md);
+                                    // the paper's text names none (paper_text())
   bool check_every_substep = false;
   void validate() const;
+
+  // Section 5.2 read literally: no failure penalty.
+  static PendulumParameters paper_text() {
+    PendulumParameters p;
+    p.failure_penalty = 0.0;
+    return p;
+  }
 };
 
-class Pendulum final : public Environment {
+class Pendulum final : public DescribedEnvironment {
  public:
   explicit Pendulum(PendulumParameters parameters = {});
 
   std::unique_ptr<Sensation> start_trial() override;
   void step(const Action& a, std::unique_ptr<Sensation>& next_s, double& reward) override;
+  // The state variables and the action with their ranges (from the parameters).
+  EnvironmentDescription description() const override { return description_of(parameters_); }
+  static EnvironmentDescription description_of(const PendulumParameters& p) {
+    return {{state_variable(0, p), state_variable(1, p)}, {action_variable(p)}};
+  }
 
   // One decision step on x = (theta, omega); returns its cost (no penalty).
   double advance(RealVector& x, double alpha, bool& out_of_bounds) const;

@@ -1,45 +1,46 @@
-# The experiment layer: shared runner/config/output code, then one main per experiment.
-set(RLI_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/configs)
+# The experiment layer: the experiment library (configuration, registration,
+# runner, outputs, resume, saved agents: rli::experiments), the report
+# (rli::report), then the generic main and one preset main per experiment.
+add_subdirectory(report)
 
-add_library(experiments_lib STATIC
-  lib/agent_factory.h
+rli_library(NAME rli_experiments EXPORT_NAME experiments SOURCES
   lib/agent_file.cpp lib/agent_file.h
+  lib/builtin_registrations.cpp
   lib/cli.cpp lib/cli.h
+  lib/cmac_options.cpp lib/cmac_options.h
   lib/config.cpp lib/config.h
   lib/checkpoint.cpp lib/checkpoint.h
   lib/experiment_main.cpp lib/experiment_main.h
   lib/factory.cpp lib/factory.h
   lib/interrupt.cpp lib/interrupt.h
+  lib/memory_agents.cpp lib/memory_agents.h
+  lib/options.cpp lib/options.h
   lib/output_file.cpp lib/output_file.h
   lib/paper_configurations.cpp lib/paper_configurations.h
   lib/progress.cpp lib/progress.h
+  lib/registry.cpp lib/registry.h
   lib/results_io.cpp lib/results_io.h
   lib/runner.cpp lib/runner.h)
-target_include_directories(experiments_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(experiments_lib PUBLIC agents environments rlinterface Boost::program_options
-  nlohmann_json::nlohmann_json Threads::Threads rli_report)
-include(${CMAKE_CURRENT_SOURCE_DIR}/lib/memory_agents.cmake OPTIONAL)
+target_link_libraries(rli_experiments PUBLIC rli::agents rli::environments rli::rlinterface rli::report
+  Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
+# Where the paper's INI files are: this source tree, else the installed copy
+# (RLI_CONFIG_DIR in the environment overrides both).
+target_compile_definitions(rli_experiments PRIVATE
+  RLI_SOURCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  RLI_INSTALLED_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rli/configs")
 # The commit a result was produced from, recorded in summary.json: regenerated
 # at every build, rewritten only when it changes.
 add_custom_target(rli_git_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/lib/git_commit.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h)
-add_dependencies(experiments_lib rli_git_commit)
-target_include_directories(experiments_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(rli_experiments rli_git_commit)
+target_include_directories(rli_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-add_subdirectory(report)
-target_compile_definitions(experiments_lib PUBLIC RLI_CONFIG_DIR="${RLI_CONFIG_DIR}")
-
-add_executable(lqr lqr.cpp)
-target_link_libraries(lqr PRIVATE experiments_lib)
-
-foreach(main double_integrator_cmac pendulum_cmac double_integrator_instance_based
+foreach(main experiment lqr double_integrator_cmac pendulum_cmac double_integrator_instance_based
     double_integrator_case_based pendulum_case_based pendulum_instance_based reproduce)
   add_executable(${main} ${main}.cpp)
-  target_link_libraries(${main} PRIVATE experiments_lib)
+  target_link_libraries(${main} PRIVATE rli::experiments rli_build_options)
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)

@@ -1,5 +1,5 @@
 // SARSA(lambda) with the case-based approximator on the double integrator (section 5.1.4, Table 3).
-#include "lib/experiment_main.h"
+#include "experiments/lib/experiment_main.h"
 
 int main(int argc, char* argv[]) {
   return rli::experiment_main(argc, argv, "double_integrator_case_based",

@@ -1,5 +1,5 @@
 // SARSA(lambda) with a CMAC on the double integrator (section 5.1.2, Table 1).
-#include "lib/experiment_main.h"
+#include "experiments/lib/experiment_main.h"
 
 int main(int argc, char* argv[]) {
   return rli::experiment_main(argc, argv, "double_integrator_cmac",

@@ -1,5 +1,5 @@
 // SARSA(lambda) with the instance-based approximator on the double integrator (section 5.1.3, Table 2).
-#include "lib/experiment_main.h"
+#include "experiments/lib/experiment_main.h"
 
 int main(int argc, char* argv[]) {
   return rli::experiment_main(argc, argv, "double_integrator_instance_based",

@@ -9,8 +9,8 @@
 
 #include "agents/lqr_agent.h"
 #include "environments/double_integrator.h"
-#include "lib/cli.h"
-#include "lib/output_file.h"
+#include "experiments/lib/cli.h"
+#include "experiments/lib/output_file.h"
 #include "rlinterface/simulation.h"
 
 namespace po = boost::program_options;

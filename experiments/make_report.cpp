@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "report/report.h"
+#include "experiments/report/report.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // SARSA(lambda) with a CMAC on the pendulum swing-up (section 5.2.1, Table 4).
-#include "lib/experiment_main.h"
+#include "experiments/lib/experiment_main.h"
 
 int main(int argc, char* argv[]) {
   return rli::experiment_main(argc, argv, "pendulum_cmac",

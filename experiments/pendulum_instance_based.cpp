@@ -1,5 +1,5 @@
 // SARSA(lambda) with the instance-based approximator on the pendulum swing-up (section 5.2.2).
-#include "lib/experiment_main.h"
+#include "experiments/lib/experiment_main.h"
 
 int main(int argc, char* argv[]) {
   return rli::experiment_main(argc, argv, "pendulum_instance_based",

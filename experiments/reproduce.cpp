@@ -10,14 +10,14 @@
 #include <cstdio>
 #include <iostream>
 
-#include "lib/cli.h"
-#include "lib/config.h"
-#include "lib/interrupt.h"
-#include "lib/paper_configurations.h"
-#include "lib/progress.h"
-#include "lib/results_io.h"
-#include "lib/runner.h"
-#include "report/report.h"
+#include "experiments/lib/cli.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/interrupt.h"
+#include "experiments/lib/paper_configurations.h"
+#include "experiments/lib/progress.h"
+#include "experiments/lib/results_io.h"
+#include "experiments/lib/runner.h"
+#include "experiments/report/report.h"
 
 namespace po = boost::program_options;
 

@@ -1,11 +1,13 @@
-add_library(rlinterface STATIC
-  simulation.cpp
-  simulation.h
+# The 1996 protocol: Sensation, Action, Agent, Environment, Simulation, and
+# the vocabulary the project's classes share (RealVector, VariableRange,
+# EnvironmentDescription, TimeLimit, Random).
+rli_library(NAME rli_rlinterface EXPORT_NAME rlinterface SOURCES
   agent.h
   environment.h
-  sensation.h
-  real_vector.h
+  environment_description.cpp environment_description.h
   random.h
+  real_vector.h
+  sensation.h
+  simulation.cpp simulation.h
+  time_limit.h
   variable_range.h)
-target_include_directories(rlinterface PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rlinterface PUBLIC rli_options)

@@ -3,17 +3,76 @@
 function(rli_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} Boost::unit_test_framework rli_options)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} Boost::unit_test_framework rli_build_options)
   target_compile_definitions(${T_NAME} PRIVATE BOOST_TEST_DYN_LINK)
   add_test(NAME ${T_NAME} COMMAND ${T_NAME})
   if(T_LABELS)
     set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
   endif()
 endfunction()
+set(T ${CMAKE_CURRENT_SOURCE_DIR})
 
-include(${CMAKE_CURRENT_SOURCE_DIR}/core.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/memory.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/bench.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/robustness.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/reproduce.cmake OPTIONAL)
+# The libraries: the protocol, the conformance suite, environments, agents.
+rli_add_test(NAME test_simulation SOURCES ${T}/test_simulation.cpp LIBS rli::rlinterface)
+rli_add_test(NAME test_conformance SOURCES ${T}/test_conformance.cpp LIBS rli::testing rli::environments)
+rli_add_test(NAME test_environments SOURCES ${T}/test_environments.cpp LIBS rli::environments)
+rli_add_test(NAME test_lqr SOURCES ${T}/test_lqr.cpp LIBS rli::agents rli::environments)
+rli_add_test(NAME test_cmac SOURCES ${T}/test_cmac.cpp LIBS rli::agents)
+rli_add_test(NAME test_skewing SOURCES ${T}/test_skewing.cpp LIBS rli::agents)
+rli_add_test(NAME test_sarsa SOURCES ${T}/test_sarsa.cpp LIBS rli::agents)
+rli_add_test(NAME test_neighbour_grid SOURCES ${T}/test_neighbour_grid.cpp LIBS rli::agents)
+rli_add_test(NAME test_instance_based SOURCES ${T}/test_instance_based.cpp LIBS rli::agents)
+rli_add_test(NAME test_case_based SOURCES ${T}/test_case_based.cpp LIBS rli::agents)
+rli_add_test(NAME test_memory_learning SOURCES ${T}/test_memory_learning.cpp LIBS rli::agents rli::environments)
+rli_add_test(NAME test_agent_conformance SOURCES ${T}/test_agent_conformance.cpp
+  LIBS rli::agents rli::environments rli::testing)
+# Not a test: times the neighbour searches on whole learning runs
+# (doc/MEMORY_BASED.md, "neighbour search").
+add_executable(bench_memory_search ${T}/bench_memory_search.cpp)
+target_link_libraries(bench_memory_search PRIVATE rli::agents rli::environments rli_build_options)
+
+# The package as a user sees it: installed and found with find_package, and
+# as an add_subdirectory subproject (test/package/).
+add_test(NAME package_install COMMAND bash ${T}/package/check_install.sh ${PROJECT_BINARY_DIR}
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package_install ${CMAKE_CXX_COMPILER})
+add_test(NAME package_subproject COMMAND bash ${T}/package/check_subproject.sh ${PROJECT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/package_subproject ${CMAKE_CXX_COMPILER})
+set_tests_properties(package_install package_subproject PROPERTIES LABELS package TIMEOUT 900)
+
+if(NOT RLI_BUILD_EXPERIMENTS)
+  return()
+endif()
+
+# The experiment layer.
+rli_add_test(NAME test_runner SOURCES ${T}/test_runner.cpp LIBS rli::experiments)
+rli_add_test(NAME test_agent_file SOURCES ${T}/test_agent_file.cpp LIBS rli::experiments)
+rli_add_test(NAME test_memory_agents SOURCES ${T}/test_memory_agents.cpp LIBS rli::experiments)
+rli_add_test(NAME test_registry SOURCES ${T}/test_registry.cpp LIBS rli::experiments)
+
+# Fast and naive approximators give bit-identical per-trial results, and the
+# benchmark runs in smoke mode (no timing assertions).
+rli_add_test(NAME test_naive_equivalence SOURCES ${T}/test_naive_equivalence.cpp LIBS rli::experiments)
+add_test(NAME bench_smoke COMMAND bench --smoke --output ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke.json)
+
+# Statistics, reporting and plotting (experiments/report).
+rli_add_test(NAME test_statistics SOURCES ${T}/test_statistics.cpp LIBS rli::report LABELS report)
+rli_add_test(NAME test_report SOURCES ${T}/test_report.cpp LIBS rli::report LABELS report)
+# make_report as a smoke test: --help succeeds, a missing folder fails cleanly.
+add_test(NAME make_report_help COMMAND make_report --help)
+add_test(NAME make_report_missing_folder COMMAND make_report --results ${CMAKE_CURRENT_BINARY_DIR}/no_such_results)
+set_tests_properties(make_report_help make_report_missing_folder PROPERTIES LABELS report)
+set_tests_properties(make_report_missing_folder PROPERTIES WILL_FAIL TRUE)
+
+# Robustness (doc/ROBUSTNESS.md): bad input, interrupted and resumed runs,
+# divergence. Shell scripts that run the built mains.
+add_test(NAME robustness_bad_input COMMAND bash ${T}/test_bad_input.sh $<TARGET_FILE:double_integrator_cmac>)
+add_test(NAME robustness_resume COMMAND bash ${T}/test_resume.sh $<TARGET_FILE:pendulum_cmac>)
+add_test(NAME robustness_divergence COMMAND bash ${T}/test_divergence.sh $<TARGET_FILE:double_integrator_cmac>)
+set_tests_properties(robustness_bad_input robustness_resume robustness_divergence PROPERTIES
+  LABELS robustness TIMEOUT 600)
+
+# End-to-end: `reproduce --quick` produces every output file, and summary.json has the documented keys.
+rli_add_test(NAME test_reproduce_quick SOURCES ${T}/test_reproduce_quick.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_reproduce_quick PRIVATE
+  REPRODUCE_BINARY="$<TARGET_FILE:reproduce>" QUICK_RESULTS="${CMAKE_CURRENT_BINARY_DIR}/quick_results")
+add_dependencies(test_reproduce_quick reproduce)

@@ -5,10 +5,10 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "lib/agent_file.h"
-#include "lib/config.h"
-#include "lib/factory.h"
-#include "lib/runner.h"
+#include "experiments/lib/agent_file.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/factory.h"
+#include "experiments/lib/runner.h"
 #include "rlinterface/simulation.h"
 
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 
 #include "agents/candidate_actions.h"
 #include "environments/double_integrator.h"
-#include "lib/memory_agents.h"
+#include "experiments/lib/memory_agents.h"
 #include "rlinterface/simulation.h"
 
 namespace po = boost::program_options;

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "bench/bench_agents.h"
-#include "lib/config.h"
-#include "lib/runner.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/runner.h"
 
 namespace {
 

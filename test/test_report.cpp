@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "report/figures.h"
-#include "report/report.h"
+#include "experiments/report/figures.h"
+#include "experiments/report/report.h"
 
 namespace fs = std::filesystem;
 using namespace rli::report;

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "lib/config.h"
-#include "lib/results_io.h"
-#include "lib/runner.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/results_io.h"
+#include "experiments/lib/runner.h"
 
 namespace {
 std::string slurp(const std::filesystem::path& p) {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "report/paper_values.h"
-#include "report/statistics.h"
+#include "experiments/report/paper_values.h"
+#include "experiments/report/statistics.h"
 
 namespace tt = boost::test_tools;
 using namespace rli::report;

@@ -1,4 +1,4 @@
-# The benchmark suite of issue 6: `bench` (fast vs naive approximators,
+# The benchmark suite: `bench` (fast vs naive approximators,
 # decision steps per second, the full reproduction's wall time).
 # agents/naive_cmac.h (the naive CMAC baseline) is header-only.
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short HEAD
@@ -12,6 +12,6 @@ if(RLI_NATIVE)
   string(APPEND RLI_BENCH_FLAGS " -march=native")
 endif()
 
-add_executable(bench bench.cpp bench_agents.h ${PROJECT_SOURCE_DIR}/agents/naive_cmac.h)
-target_link_libraries(bench PRIVATE experiments_lib rli_options)
+add_executable(bench bench.cpp bench_agents.h)
+target_link_libraries(bench PRIVATE rli::experiments rli_build_options)
 target_compile_definitions(bench PRIVATE RLI_BENCH_COMMIT="${RLI_BENCH_COMMIT}" RLI_BENCH_FLAGS="${RLI_BENCH_FLAGS}")

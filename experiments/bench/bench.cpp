@@ -28,11 +28,11 @@
 #include <vector>
 
 #include "bench/bench_agents.h"
-#include "lib/cli.h"
-#include "lib/config.h"
-#include "lib/paper_configurations.h"
-#include "lib/factory.h"
-#include "lib/runner.h"
+#include "experiments/lib/cli.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/paper_configurations.h"
+#include "experiments/lib/factory.h"
+#include "experiments/lib/runner.h"
 
 #ifndef RLI_BENCH_COMMIT
 #define RLI_BENCH_COMMIT "unknown"

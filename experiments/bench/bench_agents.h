@@ -15,9 +15,9 @@
 #include "agents/cmac.h"
 #include "agents/naive_cmac.h"
 #include "agents/sarsa_agent.h"
-#include "lib/agent_factory.h"
-#include "lib/config.h"
-#include "lib/factory.h"
+#include "experiments/lib/agent_factory.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/factory.h"
 #include "rlinterface/environment.h"
 #include "rlinterface/simulation.h"
 

@@ -1,32 +1,40 @@
-#include "lib/agent_file.h"
+#include "experiments/lib/agent_file.h"
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "lib/output_file.h"
+#include "experiments/lib/output_file.h"
+#include "experiments/lib/registry.h"
 
 namespace rli {
 
 namespace {
 
-bool structural(const std::string& key, const std::string& approximator) {
+bool starts_with(const std::string& key, const std::string& prefix) { return key.rfind(prefix, 0) == 0; }
+
+// The options an agent's learned parameters depend on: the skewing and the
+// candidates, the environment's options that change its description, and
+// the approximator's options except those its registration names as not
+// changing what was learned (the memory bound, the search method).
+bool structural(const std::string& key, const ExperimentConfig& c) {
   static const char* exact[] = {"environment", "approximator", "skewing", "skew_exponents", "skew_normalisation",
-                                "sarsa.action_levels", "sarsa.action_placement",
-                                "double_integrator.a_min", "double_integrator.a_max", "double_integrator.p_bound",
-                                "double_integrator.v_bound", "pendulum.alpha_min", "pendulum.alpha_max",
-                                "pendulum.omega_bound"};
+                                "sarsa.action_levels", "sarsa.action_placement"};
   for (const char* k : exact)
     if (key == k) return true;
-  // Only the options of this run's approximator; not the memory bound or
-  // the search method, which do not change what was learned.
-  const std::string prefix = approximator == "cmac"             ? "cmac."
-                             : approximator == "instance_based" ? "instance."
-                             : approximator == "case_based"     ? "case."
-                                                                : "";
-  return !prefix.empty() && key.rfind(prefix, 0) == 0 && key.find("max_cases") == std::string::npos &&
-         key.find("search") == std::string::npos;
+  if (has_environment(c.environment) && starts_with(key, c.environment + ".")) {
+    const auto& keys = environment_type(c.environment).structural;
+    const std::string k = key.substr(c.environment.size() + 1);
+    return keys.empty() || std::find(keys.begin(), keys.end(), k) != keys.end();
+  }
+  if (has_approximator(c.approximator)) {
+    const ApproximatorType& a = approximator_type(c.approximator);
+    if (!starts_with(key, a.section + ".")) return false;
+    const std::string k = key.substr(a.section.size() + 1);
+    return std::find(a.not_structural.begin(), a.not_structural.end(), k) == a.not_structural.end();
+  }
+  return false;
 }
 
 std::runtime_error error(const std::filesystem::path& path, const std::string& what) {
@@ -38,7 +46,7 @@ std::runtime_error error(const std::filesystem::path& path, const std::string& w
 std::vector<std::pair<std::string, std::string>> structural_options(const ExperimentConfig& c) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [key, value] : c.effective)
-    if (structural(key, c.approximator)) out.emplace_back(key, value);
+    if (structural(key, c)) out.emplace_back(key, value);
   return out;
 }
 

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/config.h"
+#include "experiments/lib/config.h"
 
 namespace rli {
 

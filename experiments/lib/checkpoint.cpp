@@ -1,4 +1,4 @@
-#include "lib/checkpoint.h"
+#include "experiments/lib/checkpoint.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "lib/output_file.h"
+#include "experiments/lib/output_file.h"
 
 namespace rli {
 

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "lib/config.h"
-#include "lib/runner.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/runner.h"
 
 namespace rli {
 

@@ -1,4 +1,4 @@
-#include "lib/cli.h"
+#include "experiments/lib/cli.h"
 
 #include <cmath>
 #include <exception>
@@ -56,6 +56,13 @@ bool parse_number_list(const std::string& text, std::vector<double>& out, std::s
     out.push_back(v);
   }
   return true;
+}
+
+std::string format_number(double v) {
+  std::ostringstream o;
+  o.precision(15);
+  o << v;
+  return o.str();
 }
 
 bool parse_command_line(int argc, char* argv[], const po::options_description& options, po::variables_map& vm) {

@@ -35,6 +35,9 @@ void reject_percent(int argc, char* argv[]);
 // Returns false, with the offending item in bad_item, on a malformed one.
 bool parse_number_list(const std::string& text, std::vector<double>& out, std::string& bad_item);
 
+// A number as a user would write it back (0.06, not 0.059999...).
+std::string format_number(double v);
+
 template <class T>
 void require_range(const std::string& option, T value, T lo, T hi) {
   if (!(value >= lo && value <= hi))

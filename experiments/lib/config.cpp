@@ -1,71 +1,152 @@
-#include "lib/config.h"
+#include "experiments/lib/config.h"
 
 #include <boost/any.hpp>
+#include <boost/program_options.hpp>
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
-#include "lib/cli.h"
+#include "experiments/lib/cli.h"
 
 namespace po = boost::program_options;
 
 namespace rli {
 
-std::string config_dir() { return RLI_CONFIG_DIR; }
+std::string config_dir() {
+  if (const char* env = std::getenv("RLI_CONFIG_DIR"); env != nullptr && *env != '\0') return env;
+  std::error_code ec;
+  if (std::filesystem::is_directory(RLI_SOURCE_CONFIG_DIR, ec)) return RLI_SOURCE_CONFIG_DIR;
+  return RLI_INSTALLED_CONFIG_DIR;
+}
+
+SettingsSet::SettingsSet(const SettingsSet& other) {
+  for (const auto& [name, s] : other.items_) items_.emplace_back(name, s->clone());
+}
+
+SettingsSet& SettingsSet::operator=(const SettingsSet& other) {
+  if (this != &other) {
+    SettingsSet copy(other);
+    items_ = std::move(copy.items_);
+  }
+  return *this;
+}
+
+void SettingsSet::add(const std::string& name, std::unique_ptr<ComponentSettings> settings) {
+  for (auto& [n, s] : items_)
+    if (n == name) {
+      s = std::move(settings);
+      return;
+    }
+  items_.emplace_back(name, std::move(settings));
+}
+
+ComponentSettings& SettingsSet::at(const std::string& name) {
+  for (auto& [n, s] : items_)
+    if (n == name) return *s;
+  throw std::logic_error("no settings for '" + name + "': it was registered after this configuration was made");
+}
+
+const ComponentSettings& SettingsSet::at(const std::string& name) const {
+  return const_cast<SettingsSet*>(this)->at(name);
+}
+
+ExperimentConfig::ExperimentConfig() {
+  for (const auto& name : environment_names()) environments.add(name, environment_type(name).defaults());
+  for (const auto& name : approximator_names()) approximators.add(name, approximator_type(name).defaults());
+}
+
+std::string to_string(SkewingChoice s) { return s == SkewingChoice::uniform ? "uniform" : "nonuniform"; }
+
+bool ExperimentConfig::learns() const { return !has_approximator(approximator) || approximator_type(approximator).learns; }
 
 std::string ExperimentConfig::id() const {
-  if (approximator == "lqr") return environment + "/lqr";
-  return environment + "/" + approximator + "/" + skewing;
+  if (!learns()) return environment + "/" + approximator;
+  return environment + "/" + approximator + "/" + to_string(skewing);
 }
 
 void ExperimentConfig::validate() const {
   auto bad = [](const std::string& option, const std::string& value, const std::string& accepted) {
     throw cli::UsageError(option + " = " + value + " is not accepted; accepted: " + accepted);
   };
-  if (environment != "double_integrator" && environment != "pendulum")
-    bad("environment", environment, "double_integrator, pendulum");
-  if (approximator != "lqr" && approximator != "cmac" && approximator != "instance_based" &&
-      approximator != "case_based")
-    bad("approximator", approximator, "lqr, cmac, instance_based, case_based");
-  if (approximator == "lqr" && environment != "double_integrator")
-    bad("approximator", approximator, "lqr only with environment = double_integrator");
-  if (skewing != "uniform" && skewing != "nonuniform") bad("skewing", skewing, "uniform, nonuniform");
-  if (skew_normalisation != "range" && skew_normalisation != "raw")
-    bad("skew_normalisation", skew_normalisation, "range, raw");
+  try {
+    (void)environment_type(environment);
+    const ApproximatorType& a = approximator_type(approximator);
+    if (a.check_environment) a.check_environment(environment);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
   if (replications < 1 || replications > 1000000) bad("replications", std::to_string(replications), "1 to 1000000");
   if (trials < 1 || trials > 100000000) bad("trials", std::to_string(trials), "1 to 100000000");
   if (report_trial < 0 || report_trial > trials)
     bad("report_trial", std::to_string(report_trial), "0 (the last trial) to trials = " + std::to_string(trials));
   if (max_steps < 1 || max_steps > 100000000) bad("max_steps", std::to_string(max_steps), "1 to 100000000");
   if (threads < 0 || threads > 1024) bad("threads", std::to_string(threads), "0 (all cores) to 1024");
-  if (action_levels < 1 || action_levels > 100000) bad("sarsa.action_levels", std::to_string(action_levels), "1 to 100000");
-  if (action_placement != "midpoints" && action_placement != "endpoints")
-    bad("sarsa.action_placement", action_placement, "midpoints, endpoints");
-  if (cmac_intervals < 1 || cmac_intervals > 100000) bad("cmac.intervals", std::to_string(cmac_intervals), "1 to 100000");
-  if (cmac_offsets != "uniform" && cmac_offsets != "asymmetric") bad("cmac.offsets", cmac_offsets, "uniform, asymmetric");
+  if (candidates.levels < 1 || candidates.levels > 100000)
+    bad("sarsa.action_levels", std::to_string(candidates.levels), "1 to 100000");
   try {
     sarsa.validate();
-    double_integrator.validate();
-    pendulum.validate();
-    instance.validate();
-    case_based.validate();
+    for (const auto& [name, s] : environments.items()) s->validate();
+    for (const auto& [name, s] : approximators.items()) s->validate();
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(e.what());
   }
 }
 
+namespace {
+
+// "3,2,2" -> {3, 2, 2}: numbers > 0, the offending item named as written.
+std::vector<double> parse_exponents(const std::string& text) {
+  std::vector<double> k;
+  std::string item;
+  const bool ok = cli::parse_number_list(text, k, item);
+  if (ok)
+    for (std::size_t i = 0, start = 0; i < k.size(); ++i) {
+      const std::size_t end = std::min(text.find(',', start), text.size());
+      if (!(k[i] > 0.0)) {
+        item = text.substr(start, end - start);
+        break;
+      }
+      start = end + 1;
+    }
+  if (!ok || !item.empty())
+    throw cli::UsageError("skew_exponents: '" + item + "' is not accepted; accepted: numbers > 0, comma-separated");
+  return k;
+}
+
+std::string exponents_text(const std::vector<double>& k) {
+  std::ostringstream o;
+  for (std::size_t i = 0; i < k.size(); ++i) o << (i ? "," : "") << k[i];
+  return o.str();
+}
+
+}  // namespace
+
 po::options_description experiment_options(ExperimentConfig& c) {
+  using Normalisation = SkewingFunction::Normalisation;
   po::options_description general("Experiment (INI: keys before any section)");
   general.add_options()
-      ("environment", po::value(&c.environment)->default_value(c.environment), "double_integrator | pendulum")
-      ("approximator", po::value(&c.approximator)->default_value(c.approximator),
-       "lqr | cmac | instance_based | case_based")
-      ("skewing", po::value(&c.skewing)->default_value(c.skewing),
+      ("environment", po::value(&c.environment)->default_value(c.environment), environment_list().c_str())
+      ("approximator", po::value(&c.approximator)->default_value(c.approximator), approximator_list().c_str())
+      ("skewing", po::value<std::string>()->default_value(to_string(c.skewing))->notifier([&c](const std::string& s) {
+         if (s == "uniform") c.skewing = SkewingChoice::uniform;
+         else if (s == "nonuniform") c.skewing = SkewingChoice::nonuniform;
+         else throw cli::UsageError("skewing = " + s + " is not accepted; accepted: uniform, nonuniform");
+       }),
        "uniform (no skewing) | nonuniform (signed k-th roots, section 4)")
-      ("skew_exponents", po::value(&c.skew_exponents)->default_value(c.skew_exponents),
+      ("skew_exponents", po::value<std::string>()->default_value(exponents_text(c.skew_exponents))->notifier(
+           [&c](const std::string& s) { c.skew_exponents = parse_exponents(s); }),
        "k per variable, state variables then the action, e.g. 3,2,2 for p^(1/3), v^(1/2), a^(1/2); each > 0")
-      ("skew_normalisation", po::value(&c.skew_normalisation)->default_value(c.skew_normalisation),
+      ("skew_normalisation",
+       po::value<std::string>()
+           ->default_value(c.skew_normalisation == Normalisation::range ? "range" : "raw")
+           ->notifier([&c](const std::string& s) {
+             if (s == "range") c.skew_normalisation = Normalisation::range;
+             else if (s == "raw") c.skew_normalisation = Normalisation::raw;
+             else throw cli::UsageError("skew_normalisation = " + s + " is not accepted; accepted: range, raw");
+           }),
        "range: skew the variable normalised by its range and map back | raw: skew the raw value")
       ("replications", po::value(&c.replications)->default_value(c.replications), "independent replications (>= 1)")
       ("trials", po::value(&c.trials)->default_value(c.trials), "trials per replication (>= 1)")
@@ -88,66 +169,30 @@ po::options_description experiment_options(ExperimentConfig& c) {
        "traces below this are dropped from the active list [0, 1)")
       ("sarsa.learning", po::value(&c.sarsa.learning)->default_value(c.sarsa.learning),
        "false: act greedily without learning (evaluate a --load-agent agent)")
-      ("sarsa.action_levels", po::value(&c.action_levels)->default_value(c.action_levels),
+      ("sarsa.action_levels", po::value(&c.candidates.levels)->default_value(c.candidates.levels),
        "candidate actions of the one-step search (>= 1)")
-      ("sarsa.action_placement", po::value(&c.action_placement)->default_value(c.action_placement),
+      ("sarsa.action_placement",
+       po::value<std::string>()
+           ->default_value(c.candidates.placement == ActionPlacement::midpoints ? "midpoints" : "endpoints")
+           ->notifier([&c](const std::string& s) {
+             if (s == "midpoints") c.candidates.placement = ActionPlacement::midpoints;
+             else if (s == "endpoints") c.candidates.placement = ActionPlacement::endpoints;
+             else throw cli::UsageError("sarsa.action_placement = " + s + " is not accepted; accepted: midpoints, endpoints");
+           }),
        "midpoints: lo + (i + 1/2)(hi - lo)/N | endpoints: N values from lo to hi inclusive");
 
-  auto& d = c.double_integrator;
-  po::options_description di("Double integrator, section 5.1 [double_integrator]");
-  di.add_options()
-      ("double_integrator.dt", po::value(&d.dt)->default_value(d.dt), "integration step, s (> 0)")
-      ("double_integrator.substeps", po::value(&d.substeps)->default_value(d.substeps),
-       "integration steps per decision step (>= 1)")
-      ("double_integrator.p0", po::value(&d.p0)->default_value(d.p0), "start position")
-      ("double_integrator.v0", po::value(&d.v0)->default_value(d.v0), "start velocity")
-      ("double_integrator.a_min", po::value(&d.a_min)->default_value(d.a_min), "lowest acceleration (< a_max)")
-      ("double_integrator.a_max", po::value(&d.a_max)->default_value(d.a_max), "highest acceleration")
-      ("double_integrator.p_bound", po::value(&d.p_bound)->default_value(d.p_bound), "fails when |p| > p_bound (> 0)")
-      ("double_integrator.v_bound", po::value(&d.v_bound)->default_value(d.v_bound), "fails when |v| > v_bound (> 0)")
-      ("double_integrator.failure_penalty", po::value(&d.failure_penalty)->default_value(d.failure_penalty),
-       "extra cost on leaving the bounds (>= 0)")
-      ("double_integrator.check_every_substep",
-       po::value(&d.check_every_substep)->default_value(d.check_every_substep),
-       "check the bounds after every integration step (else once per decision step)");
-
-  auto& p = c.pendulum;
-  po::options_description pe("Pendulum swing-up, section 5.2 [pendulum]");
-  pe.add_options()
-      ("pendulum.dt", po::value(&p.dt)->default_value(p.dt), "integration step, s (> 0)")
-      ("pendulum.substeps", po::value(&p.substeps)->default_value(p.substeps), "integration steps per decision step (>= 1)")
-      ("pendulum.theta0", po::value(&p.theta0)->default_value(p.theta0, "-pi"), "start angle (0 = upright)")
-      ("pendulum.omega0", po::value(&p.omega0)->default_value(p.omega0), "start angular velocity")
-      ("pendulum.alpha_min", po::value(&p.alpha_min)->default_value(p.alpha_min), "lowest angular acceleration")
-      ("pendulum.alpha_max", po::value(&p.alpha_max)->default_value(p.alpha_max), "highest angular acceleration")
-      ("pendulum.mass", po::value(&p.mass)->default_value(p.mass, "1/3"), "m (> 0)")
-      ("pendulum.length", po::value(&p.length)->default_value(p.length), "l (> 0)")
-      ("pendulum.gravity", po::value(&p.gravity)->default_value(p.gravity), "g (>= 0)")
-      ("pendulum.omega_bound", po::value(&p.omega_bound)->default_value(p.omega_bound, "2pi"),
-       "fails when |omega| exceeds this (> 0)")
-      ("pendulum.signed_bound", po::value(&p.signed_bound)->default_value(p.signed_bound),
-       "true: fail only when omega > omega_bound, as printed in section 5.2")
-      ("pendulum.failure_penalty", po::value(&p.failure_penalty)->default_value(p.failure_penalty),
-       "extra cost on failing (>= 0; the paper names none)")
-      ("pendulum.check_every_substep", po::value(&p.check_every_substep)->default_value(p.check_every_substep),
-       "check the bound after every integration step");
-
-  po::options_description cm("CMAC, section 3.3.2 and Tables 1, 4 [cmac]");
-  cm.add_options()
-      ("cmac.tilings", po::value(&c.cmac_tilings)->default_value(c.cmac_tilings),
-       "tiling groups COUNT:VAR,VAR,...;... (VAR/N sets N intervals); empty: Table 1's 12:x1,x2,u;12:x1,x2;6:x1;6:x2")
-      ("cmac.intervals", po::value(&c.cmac_intervals)->default_value(c.cmac_intervals), "intervals per variable (>= 1)")
-      ("cmac.offsets", po::value(&c.cmac_offsets)->default_value(c.cmac_offsets),
-       "uniform: tiling k of N displaced k/N of a tile on every variable | asymmetric: k(2i+1)/N on variable i")
-      ("cmac.memory_size", po::value(&c.cmac_memory_size)->default_value(c.cmac_memory_size),
-       "0: one weight per tile | > 0: hash tiles into this many weights")
-      ("cmac.wrap_periodic", po::value(&c.cmac_wrap_periodic)->default_value(c.cmac_wrap_periodic),
-       "tile periodic variables (the pendulum's angle) cyclically");
-
   po::options_description all;
-  all.add(general).add(sarsa).add(di).add(pe).add(cm);
-  add_instance_based_options(all, c.instance);
-  add_case_based_options(all, c.case_based);
+  all.add(general).add(sarsa);
+  auto add_group = [&all](const std::string& prefix, const std::string& title, ComponentSettings& s) {
+    OptionGroup g(prefix, title);
+    s.declare(g);
+    if (!g.description().options().empty()) all.add(g.description());
+  };
+  for (const auto& [name, s] : c.environments.items()) add_group(name, environment_type(name).title, *s);
+  for (const auto& [name, s] : c.approximators.items()) {
+    const ApproximatorType& t = approximator_type(name);
+    add_group(t.section, t.title, *s);
+  }
   return all;
 }
 
@@ -188,10 +233,9 @@ void parse_file(const std::string& path, const po::options_description& options,
 }
 
 void finish(po::variables_map& vm, ExperimentConfig& c) {
-  po::notify(vm);
   try {
-    finish_memory_options(c.instance, c.case_based);
-  } catch (const std::invalid_argument& e) {
+    po::notify(vm);
+  } catch (const std::invalid_argument& e) {  // a choice's conversion (registry.h, OptionGroup::add_choice)
     throw cli::UsageError(e.what());
   }
   c.effective.clear();

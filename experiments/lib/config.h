@@ -1,28 +1,58 @@
 #pragma once
-// The configuration of one experiment: every parameter of Tables 1-5 and of
-// the environments, read from an INI file (experiments/configs/) and the
-// command line with Boost.program_options. Only experiments/ touches
-// program_options; the agents and environments get plain parameter structs.
+// The configuration of one experiment: the general options, SARSA's and the
+// one-step search's, and the parameters of every registered environment and
+// approximator (Tables 1-5 for the paper's), read from an INI file
+// (experiments/configs/) and the command line with Boost.program_options.
+// Only experiments/ touches program_options; the agents and environments get
+// plain parameter structs.
 
 #include <boost/program_options.hpp>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "lib/memory_agents.h"
 #include "agents/sarsa_agent.h"
-#include "environments/double_integrator.h"
-#include "environments/pendulum.h"
+#include "agents/skewing.h"
+#include "agents/state_action_space.h"
+#include "experiments/lib/registry.h"
 
 namespace rli {
 
+// How the state-action point is skewed before the approximator sees it (section 4).
+enum class SkewingChoice { uniform, nonuniform };
+
+// One ComponentSettings per registered environment or approximator, by
+// name, in registration order; copying a set copies the settings.
+class SettingsSet {
+ public:
+  SettingsSet() = default;
+  SettingsSet(const SettingsSet& other);
+  SettingsSet& operator=(const SettingsSet& other);
+  SettingsSet(SettingsSet&&) = default;
+  SettingsSet& operator=(SettingsSet&&) = default;
+
+  void add(const std::string& name, std::unique_ptr<ComponentSettings> settings);
+  // Throws std::logic_error for a name with no settings (registered after
+  // the configuration was made).
+  ComponentSettings& at(const std::string& name);
+  const ComponentSettings& at(const std::string& name) const;
+  const std::vector<std::pair<std::string, std::unique_ptr<ComponentSettings>>>& items() const { return items_; }
+
+ private:
+  std::vector<std::pair<std::string, std::unique_ptr<ComponentSettings>>> items_;
+};
+
 struct ExperimentConfig {
-  std::string environment = "double_integrator";  // double_integrator | pendulum
-  std::string approximator = "cmac";              // lqr | cmac | instance_based | case_based
-  std::string skewing = "uniform";                // uniform | nonuniform
-  std::string skew_exponents = "3,2,2";           // k per variable (state..., action) for nonuniform
-  std::string skew_normalisation = "range";       // range | raw
+  ExperimentConfig();  // every registered component's settings at their defaults
+
+  std::string environment = "double_integrator";  // a registered environment (registry.h)
+  std::string approximator = "cmac";              // a registered approximator: lqr | cmac | instance_based | case_based | ...
+  SkewingChoice skewing = SkewingChoice::uniform;
+  std::vector<double> skew_exponents = {3, 2, 2};  // k per variable (state..., action) for nonuniform
+  SkewingFunction::Normalisation skew_normalisation = SkewingFunction::Normalisation::range;
   int replications = 36;
   int trials = 50;
   int report_trial = 0;       // 0: the last trial
@@ -35,27 +65,36 @@ struct ExperimentConfig {
   std::string load_agent;     // start every replication from the agents saved here
 
   SarsaParameters sarsa;
-  int action_levels = 25;
-  std::string action_placement = "midpoints";
+  CandidateActions candidates;  // sarsa.action_levels, sarsa.action_placement
 
-  DoubleIntegratorParameters double_integrator;
-  PendulumParameters pendulum;
-
-  std::string cmac_tilings;   // empty: Table 1's layout over this environment's variables
-  int cmac_intervals = 12;
-  std::string cmac_offsets = "uniform";
-  std::size_t cmac_memory_size = 0;
-  bool cmac_wrap_periodic = false;
-
-  InstanceBasedParameters instance;
-  CaseBasedParameters case_based;
+  // The parameters of every registered environment and approximator.
+  SettingsSet environments, approximators;
+  template <class P>
+  P& environment_parameters(const std::string& name) {
+    return environments.at(name).as<P>();
+  }
+  template <class P>
+  const P& environment_parameters(const std::string& name) const {
+    return environments.at(name).as<P>();
+  }
+  template <class P>
+  P& approximator_parameters(const std::string& name) {
+    return approximators.at(name).as<P>();
+  }
+  template <class P>
+  const P& approximator_parameters(const std::string& name) const {
+    return approximators.at(name).as<P>();
+  }
 
   // Every option's effective value as text, for the record of the run.
   std::map<std::string, std::string> effective;
 
+  bool learns() const;     // false for a fixed controller (LQR): no skewing, one trial
   std::string id() const;  // e.g. "double_integrator/cmac/uniform"
-  void validate() const;   // throws std::invalid_argument naming the option
+  void validate() const;   // throws cli::UsageError naming the option
 };
+
+std::string to_string(SkewingChoice s);
 
 // All options, bound to the fields of `c`.
 boost::program_options::options_description experiment_options(ExperimentConfig& c);

@@ -1,4 +1,4 @@
-#include "lib/experiment_main.h"
+#include "experiments/lib/experiment_main.h"
 
 #include <cctype>
 #include <cmath>
@@ -9,15 +9,15 @@
 #include <system_error>
 #include <unistd.h>
 
-#include "lib/agent_file.h"
-#include "lib/checkpoint.h"
-#include "lib/cli.h"
-#include "lib/config.h"
-#include "lib/factory.h"
-#include "lib/interrupt.h"
-#include "lib/progress.h"
-#include "lib/results_io.h"
-#include "lib/runner.h"
+#include "experiments/lib/agent_file.h"
+#include "experiments/lib/checkpoint.h"
+#include "experiments/lib/cli.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/factory.h"
+#include "experiments/lib/interrupt.h"
+#include "experiments/lib/progress.h"
+#include "experiments/lib/results_io.h"
+#include "experiments/lib/runner.h"
 
 namespace rli {
 
@@ -98,7 +98,10 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
     }();
     const bool resume = take_resume(argc, argv);
     ExperimentConfig c;
-    if (!load_config(argc, argv, program, description, config_dir() + "/" + config_file, c)) {
+    const std::string default_config =
+        config_file.empty() || std::filesystem::path(config_file).is_absolute() ? config_file
+                                                                                 : config_dir() + "/" + config_file;
+    if (!load_config(argc, argv, program, description, default_config, c)) {
       std::cout << "Interrupted runs\n"
                    "  --resume              continue an interrupted run: reuse the finished replications kept in\n"
                    "                        <output>/replications/ (same options as the interrupted run)\n\n";

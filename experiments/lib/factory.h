@@ -1,31 +1,31 @@
 #pragma once
-// Turns an ExperimentConfig into the objects of one replication: the
-// environment (wrapped in a TimeLimit when the step limit is terminal) and
-// the agent, with the replication's own generator.
+// Turns an ExperimentConfig into the objects of one replication through the
+// registry (registry.h): the environment, its description, the state-action
+// space the agent works in, and the agent with the replication's own
+// generator.
 
 #include <cstdint>
 #include <memory>
-#include <vector>
 
-#include "agents/cmac.h"
-#include "lib/agent_factory.h"
-#include "lib/config.h"
+#include "agents/learning_agent.h"
+#include "agents/state_action_space.h"
+#include "experiments/lib/config.h"
 #include "rlinterface/environment.h"
+#include "rlinterface/environment_description.h"
 
 namespace rli {
 
-// The variables of the configured environment: state variables, then the action.
-std::vector<VariableRange> environment_variables(const ExperimentConfig& c);
-
+// A fresh environment of the configured type.
 std::unique_ptr<Environment> make_environment(const ExperimentConfig& c);
 
-// The context every learning agent is built from (skewing, candidates, ...).
-AgentContext make_agent_context(const ExperimentConfig& c, std::uint64_t replication);
+// Its description; throws cli::UsageError when it has none.
+EnvironmentDescription environment_description(const ExperimentConfig& c);
 
-// The configured agent for replication `replication`.
-BuiltAgent make_agent(const ExperimentConfig& c, std::uint64_t replication);
+// The description with the configured candidate actions and skewing.
+StateActionSpace make_space(const ExperimentConfig& c);
 
-// Table 1's layout over the environment's variables, or the configured one.
-CmacParameters make_cmac_parameters(const ExperimentConfig& c);
+// The configured agent for replication `replication`, its generator seeded
+// from (c.seed, replication).
+std::unique_ptr<LearningAgent> make_agent(const ExperimentConfig& c, std::uint64_t replication);
 
 }  // namespace rli

@@ -1,4 +1,4 @@
-#include "lib/interrupt.h"
+#include "experiments/lib/interrupt.h"
 
 #include <csignal>
 

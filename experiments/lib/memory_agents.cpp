@@ -1,6 +1,6 @@
-#include "lib/memory_agents.h"
+#include "experiments/lib/memory_agents.h"
 
-#include "lib/cli.h"
+#include "experiments/lib/cli.h"
 
 #include <cmath>
 #include <sstream>
@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "agents/sarsa_agent.h"
 
 namespace po = boost::program_options;
 
@@ -63,8 +62,7 @@ std::string metric_to_string(const std::vector<double>& m) {
 }
 
 void add_instance_based_options(po::options_description& options, InstanceBasedParameters& p) {
-  po::options_description g("Instance-based approximator, section 3.3.3 and Table 2 [instance]");
-  g.add_options()
+  options.add_options()
       ("instance.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, show_double(p.tau_d)),
        "density threshold: a case is added at the visited state-action point when its nearest case is farther "
        "than tau_d (> 0; Table 2: 0.06)")
@@ -93,12 +91,10 @@ void add_instance_based_options(po::options_description& options, InstanceBasedP
       ("instance.search",
        choice(p.search, parse_neighbour_search, [](NeighbourSearch n) { return to_string(n); }, "instance.search"),
        "grid: uniform grid over the state variables | brute: scan the whole memory (same results, slower)");
-  options.add(g);
 }
 
 void add_case_based_options(po::options_description& options, CaseBasedParameters& p) {
-  po::options_description g("Case-based approximator, section 3.3.3 and Tables 3, 5 [case]");
-  g.add_options()
+  options.add_options()
       ("case.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, show_double(p.tau_d)),
        "density threshold on the state distance d^x: a case is added when the nearest case's d^x > tau_d "
        "(> 0; Table 3: 0.075; pendulum: 0.05 in the text, 0.06 in Table 5)")
@@ -142,7 +138,6 @@ void add_case_based_options(po::options_description& options, CaseBasedParameter
        "memory bound (1 to 100000000); once reached no case is added and the refusals are counted")
       ("case.search", choice(p.search, parse_neighbour_search, [](NeighbourSearch n) { return to_string(n); }, "case.search"),
        "grid: uniform grid over the state variables | brute: scan the whole memory (same results, slower)");
-  options.add(g);
 }
 
 void finish_instance_based_options(const InstanceBasedParameters& p) { p.validate(); }
@@ -150,29 +145,6 @@ void finish_case_based_options(const CaseBasedParameters& p) { p.validate(); }
 void finish_memory_options(const InstanceBasedParameters& instance, const CaseBasedParameters& case_based) {
   finish_instance_based_options(instance);
   finish_case_based_options(case_based);
-}
-
-BuiltAgent make_instance_based_agent(const AgentContext& context, const InstanceBasedParameters& p) {
-  InstanceBased approximator(p, context.skewed_ranges(), context.state_size, context.skewed_candidates());
-  return make_sarsa_agent(context, std::move(approximator));
-}
-
-BuiltAgent make_case_based_agent(const AgentContext& context, const CaseBasedParameters& p) {
-  CaseBased approximator(p, context.skewed_ranges(), context.state_size, context.skewed_candidates(),
-                         context.skewing[context.state_size]);
-  return make_sarsa_agent(context, std::move(approximator));
-}
-
-std::size_t cases_refused(const Agent& agent) {
-  if (const auto* a = dynamic_cast<const SarsaAgent<InstanceBased>*>(&agent)) return a->approximator().cases_refused();
-  if (const auto* a = dynamic_cast<const SarsaAgent<CaseBased>*>(&agent)) return a->approximator().cases_refused();
-  return 0;
-}
-
-bool memory_full(const Agent& agent) {
-  if (const auto* a = dynamic_cast<const SarsaAgent<InstanceBased>*>(&agent)) return a->approximator().memory_full();
-  if (const auto* a = dynamic_cast<const SarsaAgent<CaseBased>*>(&agent)) return a->approximator().memory_full();
-  return false;
 }
 
 }  // namespace rli

@@ -1,13 +1,10 @@
 #pragma once
 // The experiment layer's side of the memory-based approximators (section
 // 3.3.3, Tables 2, 3 and 5): INI/command-line options bound to their
-// parameter structs, and the SARSA agents built on them.
+// parameter structs.
 //
-// Usage (lib/config.cpp): add_instance_based_options(all, c.instance) and
-// add_case_based_options(all, c.case_based) when declaring the options;
-// after po::notify, finish_memory_options(c.instance, c.case_based); then
-// make_instance_based_agent / make_case_based_agent with the replication's
-// AgentContext. Enumerated options ("instance.kernel", ...) are strings
+// Used by their registrations (builtin_registrations.cpp): the options are
+// added to the group of the approximator's section. Enumerated options ("instance.kernel", ...) are strings
 // converted by notifiers during po::notify; a bad value throws
 // std::invalid_argument naming the option and the accepted values.
 
@@ -16,8 +13,6 @@
 
 #include "agents/case_based.h"
 #include "agents/instance_based.h"
-#include "lib/agent_factory.h"
-#include "rlinterface/agent.h"
 
 namespace rli {
 
@@ -37,18 +32,6 @@ void add_case_based_options(boost::program_options::options_description& options
 void finish_instance_based_options(const InstanceBasedParameters& p);
 void finish_case_based_options(const CaseBasedParameters& p);
 void finish_memory_options(const InstanceBasedParameters& instance, const CaseBasedParameters& case_based);
-
-// SARSA(lambda) agents over the approximators, in the context's skewed
-// coordinates. The case-based approximator gets the action's skewing
-// function (used with case.action_spacing = raw).
-BuiltAgent make_instance_based_agent(const AgentContext& context, const InstanceBasedParameters& p);
-BuiltAgent make_case_based_agent(const AgentContext& context, const CaseBasedParameters& p);
-
-// Memory-bound bookkeeping of an agent built above: the visits that wanted
-// a new case after max_cases was reached (0 for any other agent), and
-// whether the memory is full.
-std::size_t cases_refused(const Agent& agent);
-bool memory_full(const Agent& agent);
 
 // "1,1,-1.75,1.75" -> {1, 1, -1.75, 1.75}; "identity" or "" -> {} (the
 // Euclidean distance). Throws std::invalid_argument naming case.metric.

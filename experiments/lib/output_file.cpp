@@ -1,4 +1,4 @@
-#include "lib/output_file.h"
+#include "experiments/lib/output_file.h"
 
 #include <stdexcept>
 #include <system_error>

@@ -1,4 +1,4 @@
-#include "lib/paper_configurations.h"
+#include "experiments/lib/paper_configurations.h"
 
 #include <stdexcept>
 
@@ -31,7 +31,7 @@ const std::vector<PaperConfiguration>& paper_configurations() {
 ExperimentConfig load_paper_configuration(const PaperConfiguration& p, std::vector<std::string> overrides) {
   if (p.skewing != nullptr) overrides.insert(overrides.end(), {"--skewing", p.skewing});
   ExperimentConfig c = config_from_file(p.config_file(), overrides);
-  if (c.approximator == "lqr") {  // one trial: it does not learn
+  if (!c.learns()) {  // one trial: it does not learn (LQR)
     c.trials = 1;
     c.report_trial = 1;
   }

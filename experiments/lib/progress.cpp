@@ -1,4 +1,4 @@
-#include "lib/progress.h"
+#include "experiments/lib/progress.h"
 
 #include <cstdio>
 #include <unistd.h>

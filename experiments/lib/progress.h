@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "lib/runner.h"
+#include "experiments/lib/runner.h"
 
 namespace rli {
 

@@ -1,4 +1,4 @@
-#include "lib/results_io.h"
+#include "experiments/lib/results_io.h"
 
 #include <chrono>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <sys/utsname.h>
 
 #include "git_commit.h"  // generated: RLI_GIT_COMMIT
-#include "lib/output_file.h"
-#include "report/paper_values.h"
-#include "report/statistics.h"
+#include "experiments/lib/output_file.h"
+#include "experiments/report/paper_values.h"
+#include "experiments/report/statistics.h"
 
 namespace rli {
 
@@ -44,7 +44,7 @@ nlohmann::json stats_json(const std::vector<double>& xs) {
   return {{"mean", s.mean}, {"sd", s.sd}, {"se", s.se}, {"n", s.n}};
 }
 
-std::string skewing_of(const ExperimentConfig& c) { return c.skewing; }
+std::string skewing_of(const ExperimentConfig& c) { return to_string(c.skewing); }
 
 }  // namespace
 
@@ -85,7 +85,7 @@ nlohmann::json summary_entry(const ExperimentConfig& c, const RunResult& run, co
   e["id"] = c.id();
   e["environment"] = c.environment;
   e["approximator"] = c.approximator;
-  e["skewing"] = c.approximator == "lqr" ? nlohmann::json(nullptr) : nlohmann::json(skewing_of(c));
+  e["skewing"] = !c.learns() ? nlohmann::json(nullptr) : nlohmann::json(skewing_of(c));
   e["replications"] = c.replications;
   e["trials"] = c.trials;
   e["report_trial"] = report;

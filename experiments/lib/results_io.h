@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "lib/config.h"
-#include "lib/runner.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/runner.h"
 
 namespace rli {
 

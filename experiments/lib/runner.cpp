@@ -1,41 +1,17 @@
-#include "lib/runner.h"
+#include "experiments/lib/runner.h"
 
 #include <chrono>
 #include <sstream>
 #include <mutex>
 #include <thread>
 
-#include "lib/factory.h"
-#include "lib/memory_agents.h"
+#include "experiments/lib/factory.h"
 #include "rlinterface/simulation.h"
+#include "rlinterface/time_limit.h"
 
 namespace rli {
 
 namespace {
-
-// Ends the trial at the step limit with a terminal state (time_limit_terminal).
-class TimeLimit final : public Environment {
- public:
-  TimeLimit(Environment& inner, int limit) : inner_(inner), limit_(limit) {}
-  std::unique_ptr<Sensation> start_trial() override {
-    t_ = 0;
-    timed_out = false;
-    return inner_.start_trial();
-  }
-  void step(const Action& a, std::unique_ptr<Sensation>& next_s, double& reward) override {
-    inner_.step(a, next_s, reward);
-    if (++t_ >= limit_ && next_s) {
-      next_s.reset();
-      timed_out = true;
-    }
-  }
-  bool timed_out = false;
-
- private:
-  Environment& inner_;
-  int limit_;
-  int t_ = 0;
-};
 
 // Accumulates each trial's cost and whether it ended at a terminal state.
 class TrialSimulation final : public Simulation {
@@ -65,30 +41,30 @@ ReplicationResult run_replication(const ExperimentConfig& c, int replication, co
   ReplicationResult result;
   result.trials.reserve(static_cast<std::size_t>(c.trials));
   auto environment = make_environment(c);
-  BuiltAgent agent = make_agent(c, static_cast<std::uint64_t>(replication));
-  if ((initial_agent != nullptr || save_agent) && !agent.save)
+  std::unique_ptr<LearningAgent> agent = make_agent(c, static_cast<std::uint64_t>(replication));
+  if ((initial_agent != nullptr || save_agent) && !agent->savable())
     throw std::runtime_error("the " + c.approximator + " agent has no learned parameters to save or load");
   if (initial_agent != nullptr) {
     std::istringstream in(*initial_agent);
     try {
-      agent.load(in);
+      agent->load(in);
     } catch (const std::exception& e) {
       throw std::runtime_error("replication " + std::to_string(replication) + ": " + e.what());
     }
   }
   auto finish = [&] {
     result.finished = true;
-    result.cases_refused = cases_refused(*agent.agent);
+    result.cases_refused = agent->cases_refused();
     if (save_agent) {
       std::ostringstream out;
-      agent.save(out);
+      agent->save(out);
       result.agent_state = out.str();
     }
   };
   TimeLimit limited(*environment, c.max_steps);
   Environment& env = c.time_limit_terminal ? static_cast<Environment&>(limited) : *environment;
   TrialSimulation sim;
-  sim.init(*agent.agent, env);
+  sim.init(*agent, env);
   for (int t = 1; t <= c.trials; ++t) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) return result;  // unfinished
     sim.reset();
@@ -104,8 +80,8 @@ ReplicationResult run_replication(const ExperimentConfig& c, int replication, co
     TrialRecord r;
     r.steps = static_cast<int>(sim.trial_steps());
     r.cost = sim.cost;
-    r.cases = agent.num_cases();
-    r.in_bounds = !sim.terminal || (c.time_limit_terminal && limited.timed_out);
+    r.cases = agent->num_cases();
+    r.in_bounds = !sim.terminal || (c.time_limit_terminal && limited.timed_out());
     result.trials.push_back(r);
   }
   finish();

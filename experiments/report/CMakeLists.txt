@@ -1,20 +1,14 @@
 # Statistics, reporting and plotting for the paper reproduction (no RL code).
-add_library(rli_report STATIC
-  claims.cpp
-  figures.cpp
-  format.cpp
-  learning_curves.cpp
-  paper_values.cpp
-  report.cpp
-  results.cpp
-  statistics.cpp
-)
-# #include "report/statistics.h" from the experiments/ folder.
-target_include_directories(rli_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rli_report
-  PUBLIC rli_options
-  PRIVATE nlohmann_json::nlohmann_json Boost::boost
-)
+rli_library(NAME rli_report EXPORT_NAME report SOURCES
+  claims.cpp claims.h
+  figures.cpp figures.h
+  format.cpp format.h
+  learning_curves.cpp learning_curves.h
+  paper_values.cpp paper_values.h
+  report.cpp report.h
+  results.cpp results.h
+  statistics.cpp statistics.h)
+target_link_libraries(rli_report PRIVATE nlohmann_json::nlohmann_json Boost::boost)
 
 add_executable(make_report ${CMAKE_CURRENT_SOURCE_DIR}/../make_report.cpp)
-target_link_libraries(make_report PRIVATE rli_report rli_options)
+target_link_libraries(make_report PRIVATE rli::report rli_build_options)

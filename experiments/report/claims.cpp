@@ -1,12 +1,12 @@
-#include "report/claims.h"
+#include "experiments/report/claims.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "report/format.h"
-#include "report/statistics.h"
+#include "experiments/report/format.h"
+#include "experiments/report/statistics.h"
 
 namespace rli::report {
 namespace {

@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
-#include "report/learning_curves.h"
-#include "report/paper_values.h"
+#include "experiments/report/learning_curves.h"
+#include "experiments/report/paper_values.h"
 
 namespace rli::report {
 

@@ -1,4 +1,4 @@
-#include "report/figures.h"
+#include "experiments/report/figures.h"
 
 #include <sys/wait.h>
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "report/format.h"
+#include "experiments/report/format.h"
 
 namespace rli::report {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "report/claims.h"
+#include "experiments/report/claims.h"
 
 namespace rli::report {
 

@@ -1,4 +1,4 @@
-#include "report/format.h"
+#include "experiments/report/format.h"
 
 #include <cmath>
 #include <cstdio>

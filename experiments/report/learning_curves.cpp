@@ -1,4 +1,4 @@
-#include "report/learning_curves.h"
+#include "experiments/report/learning_curves.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "report/results.h"
-#include "report/statistics.h"
+#include "experiments/report/results.h"
+#include "experiments/report/statistics.h"
 
 namespace rli::report {
 

@@ -1,4 +1,4 @@
-#include "report/paper_values.h"
+#include "experiments/report/paper_values.h"
 
 #include <array>
 #include <vector>

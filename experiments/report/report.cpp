@@ -1,4 +1,4 @@
-#include "report/report.h"
+#include "experiments/report/report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "report/figures.h"
-#include "report/format.h"
-#include "report/paper_values.h"
-#include "report/results.h"
-#include "report/statistics.h"
+#include "experiments/report/figures.h"
+#include "experiments/report/format.h"
+#include "experiments/report/paper_values.h"
+#include "experiments/report/results.h"
+#include "experiments/report/statistics.h"
 
 namespace rli::report {
 namespace {

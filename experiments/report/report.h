@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "report/claims.h"
-#include "report/learning_curves.h"
+#include "experiments/report/claims.h"
+#include "experiments/report/learning_curves.h"
 
 namespace rli::report {
 

@@ -1,4 +1,4 @@
-#include "report/results.h"
+#include "experiments/report/results.h"
 
 #include <algorithm>
 #include <charconv>

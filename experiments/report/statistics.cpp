@@ -1,4 +1,4 @@
-#include "report/statistics.h"
+#include "experiments/report/statistics.h"
 
 #include <algorithm>
 #include <cmath>

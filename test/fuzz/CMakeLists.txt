@@ -8,9 +8,9 @@ set(CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS} -fsanitize=fuzzer-no-link,address,undefi
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. rli EXCLUDE_FROM_ALL)
 
 add_executable(fuzz_config fuzz_config.cpp)
-target_link_libraries(fuzz_config PRIVATE experiments_lib rli_options)
+target_link_libraries(fuzz_config PRIVATE rli::experiments rli_build_options)
 target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,address,undefined)
 
 add_executable(fuzz_agent_file fuzz_agent_file.cpp)
-target_link_libraries(fuzz_agent_file PRIVATE experiments_lib rli_options)
+target_link_libraries(fuzz_agent_file PRIVATE rli::experiments rli_build_options)
 target_link_options(fuzz_agent_file PRIVATE -fsanitize=fuzzer,address,undefined)

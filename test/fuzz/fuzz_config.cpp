@@ -13,9 +13,9 @@
 #include <string>
 #include <unistd.h>
 
-#include "lib/cli.h"
-#include "lib/config.h"
-#include "lib/factory.h"
+#include "experiments/lib/cli.h"
+#include "experiments/lib/config.h"
+#include "experiments/lib/factory.h"
 
 namespace {
 const std::string& temp_path() {

@@ -1,0 +1,61 @@
+#pragma once
+// The joint state-action space a learning agent and its function
+// approximator work in, built from an environment's description
+// (rlinterface/environment_description.h): the state variables, the one
+// action variable, the candidate actions of the one-step search (Figure 1)
+// and the skewing functions (section 4). It holds every variable both raw and
+// skewed, so that an approximator built from it sees the skewed space by
+// construction (Figure 7: the skewing is applied to every point before the
+// approximator sees it).
+
+#include <cstddef>
+#include <vector>
+
+#include "agents/candidate_actions.h"
+#include "agents/skewing.h"
+#include "rlinterface/environment_description.h"
+#include "rlinterface/variable_range.h"
+
+namespace rli {
+
+// The candidate actions of the one-step search: `levels` evenly spaced
+// values of the action (agents/candidate_actions.h; Tables 1-5 use 24 or 25).
+struct CandidateActions {
+  int levels = 25;
+  ActionPlacement placement = ActionPlacement::midpoints;
+};
+
+class StateActionSpace {
+ public:
+  // `skewing`: one function per variable (state variables, then the action);
+  // default-constructed: no skewing. Throws std::invalid_argument when the
+  // description is invalid, has other than one action variable, or the
+  // skewing does not fit it.
+  StateActionSpace(EnvironmentDescription description, CandidateActions candidates = {}, Skewing skewing = {});
+
+  const EnvironmentDescription& description() const { return description_; }
+  std::size_t state_size() const { return description_.state.size(); }
+  std::size_t size() const { return ranges_.size(); }  // state variables + the action
+
+  // Raw (unskewed) ranges: the state variables, then the action.
+  const std::vector<VariableRange>& ranges() const { return ranges_; }
+  // The same in skewed coordinates: what the approximator sees.
+  const std::vector<VariableRange>& skewed_ranges() const { return skewed_ranges_; }
+  // The candidate actions, raw (what the agent sends) and skewed.
+  const std::vector<double>& candidates() const { return candidates_; }
+  const std::vector<double>& skewed_candidates() const { return skewed_candidates_; }
+  const CandidateActions& candidate_actions() const { return candidate_spec_; }
+
+  const Skewing& skewing() const { return skewing_; }
+  const SkewingFunction& action_skewing() const { return skewing_[state_size()]; }
+  const VariableRange& action() const { return ranges_.back(); }
+
+ private:
+  EnvironmentDescription description_;
+  CandidateActions candidate_spec_;
+  Skewing skewing_;
+  std::vector<VariableRange> ranges_, skewed_ranges_;
+  std::vector<double> candidates_, skewed_candidates_;
+};
+
+}  // namespace rli

@@ -1,8 +1,0 @@
-rli_add_test(NAME test_simulation SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_simulation.cpp LIBS rlinterface)
-rli_add_test(NAME test_environments SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_environments.cpp LIBS environments)
-rli_add_test(NAME test_lqr SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_lqr.cpp LIBS agents environments)
-rli_add_test(NAME test_cmac SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_cmac.cpp LIBS agents)
-rli_add_test(NAME test_skewing SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_skewing.cpp LIBS agents)
-rli_add_test(NAME test_sarsa SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_sarsa.cpp LIBS agents)
-rli_add_test(NAME test_runner SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_runner.cpp LIBS experiments_lib)
-rli_add_test(NAME test_agent_file SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_agent_file.cpp LIBS experiments_lib)
