@@ -36,29 +36,20 @@ struct Workload {
   int levels;
 };
 
-std::vector<rli::VariableRange> ranges(bool pendulum) {
-  if (pendulum) {
-    rli::PendulumParameters p;
-    return {rli::Pendulum::state_variable(0, p), rli::Pendulum::state_variable(1, p), rli::Pendulum::action_variable(p)};
-  }
-  rli::DoubleIntegratorParameters p;
-  return {rli::DoubleIntegrator::state_variable(0, p), rli::DoubleIntegrator::state_variable(1, p),
-          rli::DoubleIntegrator::action_variable(p)};
-}
-
 struct Result {
   double seconds = 0.0, cost = 0.0, cases = 0.0;
   long long steps = 0;
 };
 
 template <class Approximator>
-Result run(const Workload& w, const rli::SarsaParameters& sarsa, const Approximator& prototype,
-           const std::vector<double>& candidates, int replications) {
+Result run(const Workload& w, const rli::SarsaParameters& sarsa, const typename Approximator::Parameters& p,
+           int replications) {
   Result res;
-  const auto r = ranges(w.pendulum);
+  const rli::StateActionSpace space(w.pendulum ? rli::Pendulum::description_of({})
+                                               : rli::DoubleIntegrator::description_of({}),
+                                    {w.levels, rli::ActionPlacement::midpoints});
   for (int rep = 0; rep < replications; ++rep) {
-    rli::SarsaAgent<Approximator> agent(sarsa, prototype, candidates, rli::Skewing::uniform(3), 2, r[2].lo, r[2].hi,
-                                        rli::Random(1997, static_cast<std::uint64_t>(rep)));
+    rli::SarsaAgent<Approximator> agent(sarsa, space, p, rli::Random(1997, static_cast<std::uint64_t>(rep)));
     std::unique_ptr<rli::Environment> env;
     if (w.pendulum) env = std::make_unique<rli::Pendulum>();
     else env = std::make_unique<rli::DoubleIntegrator>();
@@ -92,9 +83,6 @@ int main(int argc, char* argv[]) {
       {"pendulum, 100 trials", true, 100, 24},
   };
   for (const Workload& w : workloads) {
-    const auto r = ranges(w.pendulum);
-    const auto candidates =
-        rli::candidate_actions(w.levels, r[2].lo, r[2].hi, rli::ActionPlacement::midpoints);
     for (auto threshold : {rli::ThresholdMode::distance, rli::ThresholdMode::squared}) {
       const std::string reading = threshold == rli::ThresholdMode::distance ? "d <= tau" : "d^2 <= tau";
       {
@@ -102,12 +90,12 @@ int main(int argc, char* argv[]) {
         sarsa.alpha = 0.5;
         sarsa.lambda = 0.8;
         for (auto s : {NeighbourSearch::brute, NeighbourSearch::grid}) {
-          rli::InstanceBasedParameters p;
+          auto p = rli::InstanceBasedParameters::paper_text();  // the readings compared here
           p.threshold = threshold;
           p.kernel = threshold == rli::ThresholdMode::squared ? rli::KernelForm::exp_d2_tau : p.kernel;
           p.search = s;
           report("instance-based, " + w.name + ", " + reading, rli::to_string(s),
-                 run(w, sarsa, rli::InstanceBased(p, r, 2, candidates), candidates, replications));
+                 run<rli::InstanceBased>(w, sarsa, p, replications));
         }
       }
       {
@@ -115,7 +103,7 @@ int main(int argc, char* argv[]) {
         sarsa.alpha = 0.4;
         sarsa.lambda = 0.7;
         for (auto s : {NeighbourSearch::brute, NeighbourSearch::grid}) {
-          rli::CaseBasedParameters p;
+          auto p = rli::CaseBasedParameters::paper_text();
           p.threshold = threshold;
           p.kernel = threshold == rli::ThresholdMode::squared ? rli::KernelForm::exp_d2_tau : p.kernel;
           if (w.pendulum) {  // Table 5
@@ -124,7 +112,7 @@ int main(int argc, char* argv[]) {
           }
           p.search = s;
           report("case-based, " + w.name + ", " + reading, rli::to_string(s),
-                 run(w, sarsa, rli::CaseBased(p, r, 2, candidates), candidates, replications));
+                 run<rli::CaseBased>(w, sarsa, p, replications));
         }
       }
     }

@@ -25,10 +25,10 @@ std::string trained_block(const rli::ExperimentConfig& c, int r, int trials) {
   auto env = rli::make_environment(c);
   auto built = rli::make_agent(c, static_cast<std::uint64_t>(r));
   rli::Simulation sim;
-  sim.init(*built.agent, *env);
+  sim.init(*built, *env);
   sim.trials(trials, c.max_steps);
   std::ostringstream out;
-  built.save(out);
+  built->save(out);
   return out.str();
 }
 
@@ -51,11 +51,11 @@ BOOST_AUTO_TEST_CASE(save_load_round_trip_is_exact_for_every_approximator) {
       for (int r = 0; r < 2; ++r) {
         auto fresh = rli::make_agent(c, static_cast<std::uint64_t>(r));
         std::istringstream in(loaded[static_cast<std::size_t>(r)]);
-        fresh.load(in);
+        fresh->load(in);
         std::ostringstream again;
-        fresh.save(again);
+        fresh->save(again);
         BOOST_TEST(again.str() == blocks[static_cast<std::size_t>(r)], file << " " << skewing << " r" << r);
-        BOOST_TEST((fresh.num_cases() > 0u) == (std::string(file).find("cmac") == std::string::npos));
+        BOOST_TEST((fresh->num_cases() > 0u) == (std::string(file).find("cmac") == std::string::npos));
       }
       fs::remove(path);
     }
@@ -70,16 +70,16 @@ BOOST_AUTO_TEST_CASE(a_loaded_agent_acts_like_the_one_saved) {
   auto env = rli::make_environment(c);
   auto original = rli::make_agent(c, 0);
   rli::Simulation sim;
-  sim.init(*original.agent, *env);
+  sim.init(*original, *env);
   sim.trials(30, c.max_steps);
   std::ostringstream saved;
-  original.save(saved);
+  original->save(saved);
 
   c.sarsa.learning = false;
   auto evaluate = [&](const std::string& block) {
     auto agent = rli::make_agent(c, 7);
     std::istringstream in(block);
-    agent.load(in);
+    agent->load(in);
     struct Cost : rli::Simulation {
       double cost = 0;
       void collect_data(const rli::Sensation&, const rli::Action&, const rli::Sensation*, double r) override {
@@ -87,7 +87,7 @@ BOOST_AUTO_TEST_CASE(a_loaded_agent_acts_like_the_one_saved) {
       }
     } s;
     auto e = rli::make_environment(c);
-    s.init(*agent.agent, *e);
+    s.init(*agent, *e);
     s.trials(1, c.max_steps);
     return std::make_pair(s.cost, s.trial_steps());
   };
@@ -133,7 +133,7 @@ BOOST_AUTO_TEST_CASE(bad_agent_files_are_refused_with_a_clear_error) {
   auto blocks = rli::read_agent_file((rli::write_agent_file(path, c, {"cmac 3\n0x1p+0 oops 0\n", "cmac 1\n0\n"}), path), c);
   auto agent = rli::make_agent(c, 0);
   std::istringstream in(blocks[0]);
-  BOOST_CHECK_THROW(agent.load(in), std::runtime_error);
+  BOOST_CHECK_THROW(agent->load(in), std::runtime_error);
   fs::remove(path);
 }
 

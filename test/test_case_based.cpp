@@ -4,6 +4,10 @@
 #include <numeric>
 #include <vector>
 
+// The formulas are checked under the text's literal reading (paper_text():
+// exp(-d^2/tau^2), d compared with tau, raw variables), where they can be
+// computed by hand; the configs' reading changes only those three choices.
+
 #include "agents/candidate_actions.h"
 #include "agents/case_based.h"
 #include "agents/skewing.h"
@@ -27,7 +31,7 @@ std::vector<double> candidates(double lo = -1.0, double hi = 1.0) {
   return rli::candidate_actions(25, lo, hi, rli::ActionPlacement::midpoints);
 }
 
-rli::CaseBased make(rli::CaseBasedParameters p = {}) {
+rli::CaseBased make(rli::CaseBasedParameters p = rli::CaseBasedParameters::paper_text()) {
   return rli::CaseBased(p, double_integrator_ranges(), 2, candidates());
 }
 
@@ -52,7 +56,7 @@ BOOST_AUTO_TEST_CASE(case_actions_are_evenly_spaced) {
   auto cb = make();
   const std::vector<double> expected{-1.0, -0.6, -0.2, 0.2, 0.6, 1.0};
   for (std::size_t j = 0; j < 6; ++j) BOOST_TEST(cb.action_positions()[j] == expected[j], tt::tolerance(1e-15));
-  rli::CaseBasedParameters p;
+  auto p = rli::CaseBasedParameters::paper_text();
   p.action_placement = rli::ActionPlacement::midpoints;
   BOOST_TEST(make(p).action_positions()[0] == -5.0 / 6.0, tt::tolerance(1e-15));
   // Evenly spaced over the raw range, then skewed by the action's sqrt.
@@ -66,7 +70,7 @@ BOOST_AUTO_TEST_CASE(case_actions_are_evenly_spaced) {
 
 BOOST_AUTO_TEST_CASE(kernel_weights_sum_to_one) {
   for (auto trace : {rli::ActionTrace::printed, rli::ActionTrace::gradient}) {
-    rli::CaseBasedParameters p;
+    auto p = rli::CaseBasedParameters::paper_text();
     p.action_trace = trace;
     auto cb = make(p);
     const std::vector<double> qa(6, 0.0);
@@ -145,7 +149,7 @@ BOOST_AUTO_TEST_CASE(one_step_search_equals_per_action_values_bit_for_bit) {
     for (std::uint64_t seed = 1; seed <= 20; ++seed) {
       BOOST_TEST_CONTEXT("search " << rli::to_string(search) << ", seed " << seed) {
         rli::Random rng(seed, 7);
-        rli::CaseBasedParameters p;
+        auto p = rli::CaseBasedParameters::paper_text();
         p.search = search;
         p.kernel = seed % 2 ? rli::KernelForm::exp_d2_tau2 : rli::KernelForm::exp_d2_tau;
         auto cb = make(p);
@@ -164,7 +168,7 @@ BOOST_AUTO_TEST_CASE(one_step_search_equals_per_action_values_bit_for_bit) {
 BOOST_AUTO_TEST_CASE(eqs_18_19_as_printed_match_the_factored_evaluation) {
   // The literal double sum of eqs. 18-19 against value().
   rli::Random rng(11, 1);
-  rli::CaseBasedParameters p;
+  auto p = rli::CaseBasedParameters::paper_text();
   auto cb = make(p);
   fill_random(cb, rng, 300, 0.3);
   const auto& u = cb.action_positions();
@@ -194,7 +198,7 @@ BOOST_AUTO_TEST_CASE(eqs_18_19_as_printed_match_the_factored_evaluation) {
 BOOST_AUTO_TEST_CASE(one_td_update_by_hand) {
   // Two cases, identity metric, 2 actions at -1 and 1.
   for (auto trace : {rli::ActionTrace::printed, rli::ActionTrace::gradient}) {
-    rli::CaseBasedParameters p;
+    auto p = rli::CaseBasedParameters::paper_text();
     p.metric.clear();
     p.actions = 2;
     p.tau_d = 0.075;
@@ -239,7 +243,7 @@ BOOST_AUTO_TEST_CASE(one_td_update_by_hand) {
 BOOST_AUTO_TEST_CASE(new_case_estimate_reproduces_the_current_value) {
   // Neighbours between tau_d and tau_kx of v: the new case gets Q_i = A,
   // Q_ij = B_j, and alone it predicts what the memory predicted at v.
-  rli::CaseBasedParameters p;
+  auto p = rli::CaseBasedParameters::paper_text();
   p.initial_value = rli::NewCaseValue::estimate;
   p.tau_d = 0.03;
   auto cb = make(p);
@@ -275,7 +279,7 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     BOOST_TEST_CONTEXT("seed " << seed) {
       rli::Random rng(seed, 9);
-      rli::CaseBasedParameters p;
+      auto p = rli::CaseBasedParameters::paper_text();
       p.wrap_periodic = seed % 3 != 0;
       p.scaling = seed % 2 ? rli::DistanceScaling::raw : rli::DistanceScaling::range;
       p.tau_d = 0.05 + 0.1 * rng.uniform();
@@ -317,7 +321,7 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
 }
 
 BOOST_AUTO_TEST_CASE(memory_is_bounded) {
-  rli::CaseBasedParameters p;
+  auto p = rli::CaseBasedParameters::paper_text();
   p.max_cases = 2;
   auto cb = make(p);
   for (int i = 0; i < 5; ++i) {
@@ -331,7 +335,7 @@ BOOST_AUTO_TEST_CASE(memory_is_bounded) {
 
 BOOST_AUTO_TEST_CASE(parameters_are_validated) {
   auto bad = [](auto change) {
-    rli::CaseBasedParameters p;
+    auto p = rli::CaseBasedParameters::paper_text();
     change(p);
     BOOST_CHECK_THROW(rli::CaseBased(p, double_integrator_ranges(), 2, candidates()), std::invalid_argument);
   };
@@ -348,7 +352,7 @@ BOOST_AUTO_TEST_CASE(parameters_are_validated) {
   BOOST_CHECK_THROW(rli::parse_action_trace("as_printed"), std::invalid_argument);
   BOOST_CHECK_THROW(rli::parse_action_spacing("uniform"), std::invalid_argument);
   try {
-    rli::CaseBasedParameters p;
+    auto p = rli::CaseBasedParameters::paper_text();
     p.rho = 2.0;
     p.validate();
   } catch (const std::invalid_argument& e) {

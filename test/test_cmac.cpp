@@ -20,16 +20,23 @@ std::vector<rli::VariableRange> unit_ranges(std::size_t n) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(tiling_layout_is_parsed_from_text) {
-  const auto g = rli::parse_tiling_groups("12:p,v,a;12:p,v;6:p;6:v/10", {"p", "v", "a"}, 12);
-  BOOST_TEST(g.size() == 4u);
+BOOST_AUTO_TEST_CASE(paper_layout_is_table_1) {
+  // 12:p,v,a;12:p,v;6:p;6:v with 12 intervals each, and its generalisation.
+  const auto g = rli::CmacParameters::paper_layout(/*state_size=*/2, /*action_size=*/1);
+  BOOST_TEST_REQUIRE(g.size() == 4u);
   BOOST_TEST(g[0].tilings == 12);
   BOOST_TEST(g[0].variables == (std::vector<std::size_t>{0, 1, 2}), tt::per_element());
-  BOOST_TEST(g[3].intervals[0] == 10);
-  BOOST_CHECK_THROW(rli::parse_tiling_groups("12:p,w", {"p", "v", "a"}, 12), std::invalid_argument);
-  BOOST_CHECK_THROW(rli::parse_tiling_groups("x:p", {"p", "v", "a"}, 12), std::invalid_argument);
-  BOOST_CHECK_THROW(rli::parse_tiling_groups("0:p", {"p", "v", "a"}, 12), std::invalid_argument);
-  BOOST_CHECK_THROW(rli::parse_tiling_groups("", {"p", "v", "a"}, 12), std::invalid_argument);
+  BOOST_TEST(g[1].tilings == 12);
+  BOOST_TEST(g[1].variables == (std::vector<std::size_t>{0, 1}), tt::per_element());
+  BOOST_TEST(g[2].tilings == 6);
+  BOOST_TEST(g[2].variables == (std::vector<std::size_t>{0}), tt::per_element());
+  BOOST_TEST(g[3].variables == (std::vector<std::size_t>{1}), tt::per_element());
+  for (const auto& group : g) BOOST_TEST(group.intervals == std::vector<int>(group.variables.size(), 12), tt::per_element());
+  const auto g4 = rli::CmacParameters::paper_layout(4, 1, 6);
+  BOOST_TEST(g4.size() == 6u);
+  BOOST_TEST(g4[0].variables.size() == 5u);
+  BOOST_TEST(g4[5].intervals[0] == 6);
+  BOOST_CHECK_THROW(rli::CmacParameters::paper_layout(2, 1, 0), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(tile_indices_by_hand) {
@@ -73,7 +80,7 @@ BOOST_AUTO_TEST_CASE(periodic_variables_wrap_when_asked) {
 BOOST_AUTO_TEST_CASE(fast_one_step_search_equals_per_action_evaluation_bit_for_bit) {
   for (const bool hashed : {false, true}) {
     rli::CmacParameters p;
-    p.groups = rli::parse_tiling_groups("12:a,b,u;12:a,b;6:a;6:b", {"a", "b", "u"}, 12);
+    p.groups = rli::CmacParameters::paper_layout(2, 1, 12);  // 12:a,b,u;12:a,b;6:a;6:b
     p.memory_size = hashed ? 4099 : 0;
     p.offsets = hashed ? rli::TileOffsets::asymmetric : rli::TileOffsets::uniform;
     std::vector<double> candidates;

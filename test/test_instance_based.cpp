@@ -4,6 +4,10 @@
 #include <numeric>
 #include <vector>
 
+// The formulas are checked under the text's literal reading (paper_text():
+// exp(-d^2/tau^2), d compared with tau, raw variables), where they can be
+// computed by hand; the configs' reading changes only those three choices.
+
 #include "agents/candidate_actions.h"
 #include "agents/instance_based.h"
 #include "rlinterface/random.h"
@@ -26,7 +30,7 @@ std::vector<double> candidates(double lo = -1.0, double hi = 1.0) {
   return rli::candidate_actions(25, lo, hi, rli::ActionPlacement::midpoints);
 }
 
-rli::InstanceBased make(rli::InstanceBasedParameters p = {}) {
+rli::InstanceBased make(rli::InstanceBasedParameters p = rli::InstanceBasedParameters::paper_text()) {
   return rli::InstanceBased(p, double_integrator_ranges(), 2, candidates());
 }
 
@@ -48,7 +52,7 @@ void fill_random(rli::InstanceBased& ib, rli::Random& rng, std::size_t n, double
 BOOST_AUTO_TEST_CASE(kernel_weights_sum_to_one) {
   // After one visit the traces are the normalised kernel weights (eq. 16).
   for (auto form : {rli::KernelForm::exp_d2_tau2, rli::KernelForm::exp_d2_tau}) {
-    rli::InstanceBasedParameters p;
+    auto p = rli::InstanceBasedParameters::paper_text();
     p.kernel = form;
     auto ib = make(p);
     const double cases[4][3] = {{0, 0, 0}, {0.02, 0, 0}, {0, 0.03, 0.01}, {-0.01, -0.02, 0.03}};
@@ -75,7 +79,7 @@ BOOST_AUTO_TEST_CASE(a_query_on_a_lone_case_returns_its_value) {
 
 BOOST_AUTO_TEST_CASE(cases_are_created_exactly_beyond_tau_d) {
   for (auto mode : {rli::ThresholdMode::distance, rli::ThresholdMode::squared}) {
-    rli::InstanceBasedParameters p;
+    auto p = rli::InstanceBasedParameters::paper_text();
     p.threshold = mode;
     const double r = mode == rli::ThresholdMode::distance ? p.tau_d : std::sqrt(p.tau_d);
     auto ib = make(p);
@@ -113,7 +117,7 @@ BOOST_AUTO_TEST_CASE(queries_never_add_cases) {
 
 BOOST_AUTO_TEST_CASE(one_td_update_by_hand) {
   // Two cases on the p axis; visits at p = 0.02 and then p = 0.1.
-  rli::InstanceBasedParameters p;  // tau_d = tau_k = 0.06, exp(-d^2/tau^2)
+  auto p = rli::InstanceBasedParameters::paper_text();  // tau_d = tau_k = 0.06, exp(-d^2/tau^2)
   auto ib = make(p);
   const double a[3] = {0, 0, 0}, b[3] = {0.05, 0, 0};
   ib.add_case(a, -1.0);
@@ -143,7 +147,7 @@ BOOST_AUTO_TEST_CASE(one_td_update_by_hand) {
 
 BOOST_AUTO_TEST_CASE(initial_value_and_addition_order) {
   // tau_d < tau_k so that a new case can have neighbours.
-  rli::InstanceBasedParameters p;
+  auto p = rli::InstanceBasedParameters::paper_text();
   p.tau_d = 0.02;
   p.tau_k = 0.06;
   for (auto init : {rli::NewCaseValue::zero, rli::NewCaseValue::estimate})
@@ -175,7 +179,7 @@ BOOST_AUTO_TEST_CASE(one_step_search_equals_per_action_values_bit_for_bit) {
     for (std::uint64_t seed = 1; seed <= 20; ++seed) {
       BOOST_TEST_CONTEXT("search " << rli::to_string(search) << ", seed " << seed) {
         rli::Random rng(seed, 3);
-        rli::InstanceBasedParameters p;
+        auto p = rli::InstanceBasedParameters::paper_text();
         p.search = search;
         auto ib = make(p);
         fill_random(ib, rng, 2000, 0.6);
@@ -197,7 +201,7 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     BOOST_TEST_CONTEXT("seed " << seed) {
       rli::Random rng(seed, 5);
-      rli::InstanceBasedParameters p;
+      auto p = rli::InstanceBasedParameters::paper_text();
       p.wrap_periodic = seed % 3 != 0;
       p.scaling = seed % 2 ? rli::DistanceScaling::raw : rli::DistanceScaling::range;
       p.tau_k = 0.1 + 0.2 * rng.uniform();
@@ -240,7 +244,7 @@ BOOST_AUTO_TEST_CASE(grid_and_brute_force_agree_on_neighbours_and_values) {
 
 BOOST_AUTO_TEST_CASE(periodic_variables_wrap_when_asked) {
   for (bool wrap : {false, true}) {
-    rli::InstanceBasedParameters p;
+    auto p = rli::InstanceBasedParameters::paper_text();
     p.wrap_periodic = wrap;
     rli::InstanceBased ib(p, pendulum_ranges(), 2, candidates(-3.0, 3.0));
     const double a[3] = {kPi - 0.01, 0.0, 0.0};
@@ -251,7 +255,7 @@ BOOST_AUTO_TEST_CASE(periodic_variables_wrap_when_asked) {
 }
 
 BOOST_AUTO_TEST_CASE(range_normalised_distances) {
-  rli::InstanceBasedParameters p;
+  auto p = rli::InstanceBasedParameters::paper_text();
   p.scaling = rli::DistanceScaling::range;
   rli::InstanceBased ib(p, pendulum_ranges(), 2, candidates(-3.0, 3.0));
   const double a[3] = {0.0, 0.0, 0.0};
@@ -265,7 +269,7 @@ BOOST_AUTO_TEST_CASE(range_normalised_distances) {
 }
 
 BOOST_AUTO_TEST_CASE(memory_is_bounded) {
-  rli::InstanceBasedParameters p;
+  auto p = rli::InstanceBasedParameters::paper_text();
   p.max_cases = 3;
   auto ib = make(p);
   for (int i = 0; i < 6; ++i) {
@@ -281,7 +285,7 @@ BOOST_AUTO_TEST_CASE(memory_is_bounded) {
 
 BOOST_AUTO_TEST_CASE(parameters_are_validated) {
   auto bad = [](auto change) {
-    rli::InstanceBasedParameters p;
+    auto p = rli::InstanceBasedParameters::paper_text();
     change(p);
     BOOST_CHECK_THROW(p.validate(), std::invalid_argument);
     BOOST_CHECK_THROW(rli::InstanceBased(p, double_integrator_ranges(), 2, candidates()), std::invalid_argument);
@@ -298,7 +302,7 @@ BOOST_AUTO_TEST_CASE(parameters_are_validated) {
   BOOST_CHECK_THROW(rli::parse_threshold_mode("dist"), std::invalid_argument);
   BOOST_CHECK_THROW(rli::parse_neighbour_search("kdtree"), std::invalid_argument);
   try {
-    rli::InstanceBasedParameters p;
+    auto p = rli::InstanceBasedParameters::paper_text();
     p.tau_k = -1.0;
     p.validate();
   } catch (const std::invalid_argument& e) {

@@ -6,6 +6,7 @@
 #include "agents/candidate_actions.h"
 #include "environments/double_integrator.h"
 #include "experiments/lib/memory_agents.h"
+#include "agents/sarsa_agent.h"
 #include "rlinterface/simulation.h"
 
 namespace po = boost::program_options;
@@ -30,18 +31,11 @@ Parsed parse(std::vector<std::string> args) {
   return p;
 }
 
-rli::AgentContext context() {
-  rli::AgentContext c;
-  rli::DoubleIntegratorParameters d;
-  c.ranges = {rli::DoubleIntegrator::state_variable(0, d), rli::DoubleIntegrator::state_variable(1, d),
-              rli::DoubleIntegrator::action_variable(d)};
-  c.state_size = 2;
-  const auto r = c.ranges;
-  c.skewing = rli::Skewing({rli::SkewingFunction::root(3.0, r[0]), rli::SkewingFunction::root(2.0, r[1]),
-                            rli::SkewingFunction::root(2.0, r[2])});
-  c.candidates = rli::candidate_actions(25, -1.0, 1.0, rli::ActionPlacement::midpoints);
-  c.random = rli::Random(1, 2);
-  return c;
+// The double integrator with the non-uniform skewing of Tables 2 and 3.
+rli::StateActionSpace space() {
+  const auto d = rli::DoubleIntegrator::description_of({});
+  return rli::StateActionSpace(d, {/*levels=*/25, rli::ActionPlacement::midpoints},
+                               rli::Skewing::roots({3.0, 2.0, 2.0}, d.variables()));
 }
 
 }  // namespace
@@ -50,8 +44,22 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_papers) {
   const Parsed p = parse({});
   BOOST_TEST(p.instance.tau_d == 0.06);
   BOOST_TEST(p.instance.tau_k == 0.06);
-  BOOST_TEST((p.instance.kernel == rli::KernelForm::exp_d2_tau2));
-  BOOST_TEST((p.instance.threshold == rli::ThresholdMode::distance));
+  // The configs' reading (Table 2's kernel, squared thresholds, range-normalised distances) ...
+  BOOST_TEST((p.instance.kernel == rli::KernelForm::exp_d2_tau));
+  BOOST_TEST((p.instance.threshold == rli::ThresholdMode::squared));
+  BOOST_TEST((p.instance.scaling == rli::DistanceScaling::range));
+  BOOST_TEST((p.case_based.kernel == rli::KernelForm::exp_d2_tau));
+  BOOST_TEST((p.case_based.threshold == rli::ThresholdMode::squared));
+  // ... and the text's literal reading as a preset.
+  const auto text = rli::InstanceBasedParameters::paper_text();
+  BOOST_TEST((text.kernel == rli::KernelForm::exp_d2_tau2));
+  BOOST_TEST((text.threshold == rli::ThresholdMode::distance));
+  BOOST_TEST((text.scaling == rli::DistanceScaling::raw));
+  BOOST_TEST(!text.wrap_periodic);
+  const auto case_text = rli::CaseBasedParameters::paper_text();
+  BOOST_TEST((case_text.kernel == rli::KernelForm::exp_d2_tau2));
+  BOOST_TEST((case_text.threshold == rli::ThresholdMode::distance));
+  BOOST_TEST(case_text.tau_kx == p.case_based.tau_kx);
   BOOST_TEST(p.case_based.tau_d == 0.075);
   BOOST_TEST(p.case_based.tau_kx == 0.085);
   BOOST_TEST(p.case_based.tau_ku == 0.2);
@@ -62,17 +70,17 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_papers) {
 }
 
 BOOST_AUTO_TEST_CASE(options_set_the_fields) {
-  const Parsed p = parse({"--instance.tau_d=0.05", "--instance.kernel=exp_d2_tau", "--instance.threshold=squared",
-                          "--instance.scaling=range", "--instance.wrap_periodic=true",
+  const Parsed p = parse({"--instance.tau_d=0.05", "--instance.kernel=exp_d2_tau2", "--instance.threshold=distance",
+                          "--instance.scaling=raw", "--instance.wrap_periodic=false",
                           "--instance.initial_value=estimate", "--instance.addition=after", "--instance.max_cases=7",
                           "--instance.search=brute", "--case.tau_kx=0.05", "--case.metric=identity",
                           "--case.action_trace=gradient", "--case.action_placement=midpoints",
                           "--case.action_spacing=raw", "--case.actions=4", "--case.rho=0.25"});
   BOOST_TEST(p.instance.tau_d == 0.05);
-  BOOST_TEST((p.instance.kernel == rli::KernelForm::exp_d2_tau));
-  BOOST_TEST((p.instance.threshold == rli::ThresholdMode::squared));
-  BOOST_TEST((p.instance.scaling == rli::DistanceScaling::range));
-  BOOST_TEST(p.instance.wrap_periodic);
+  BOOST_TEST((p.instance.kernel == rli::KernelForm::exp_d2_tau2));  // each differs from the default
+  BOOST_TEST((p.instance.threshold == rli::ThresholdMode::distance));
+  BOOST_TEST((p.instance.scaling == rli::DistanceScaling::raw));
+  BOOST_TEST(!p.instance.wrap_periodic);
   BOOST_TEST((p.instance.initial_value == rli::NewCaseValue::estimate));
   BOOST_TEST((p.instance.addition == rli::CaseAddition::after));
   BOOST_TEST(p.instance.max_cases == 7u);
@@ -107,29 +115,33 @@ BOOST_AUTO_TEST_CASE(bad_values_name_the_option) {
 
 BOOST_AUTO_TEST_CASE(agents_are_built_and_run) {
   class Sim final : public rli::Simulation {};
-  const auto c = context();
+  const auto sp = space();
   rli::CaseBasedParameters cp;
   cp.action_spacing = rli::ActionSpacing::raw;
   for (int which = 0; which < 2; ++which) {
-    rli::BuiltAgent built = which == 0 ? rli::make_instance_based_agent(c, rli::InstanceBasedParameters{})
-                                       : rli::make_case_based_agent(c, cp);
+    std::unique_ptr<rli::LearningAgent> agent;
+    if (which == 0)
+      agent = std::make_unique<rli::SarsaAgent<rli::InstanceBased>>(rli::SarsaParameters{}, sp,
+                                                                     rli::InstanceBasedParameters{}, rli::Random(1, 2));
+    else
+      agent = std::make_unique<rli::SarsaAgent<rli::CaseBased>>(rli::SarsaParameters{}, sp, cp, rli::Random(1, 2));
     rli::DoubleIntegrator env;
     Sim sim;
-    sim.init(*built.agent, env);
+    sim.init(*agent, env);
     sim.trials(3, 200);
-    BOOST_TEST(built.num_cases() > 0u);
-    BOOST_TEST(rli::cases_refused(*built.agent) == 0u);
-    BOOST_TEST(!rli::memory_full(*built.agent));
+    BOOST_TEST(agent->num_cases() > 0u);
+    BOOST_TEST(agent->cases_refused() == 0u);
+    BOOST_TEST(!agent->memory_full());
   }
   // A bounded memory reports its refusals.
   rli::InstanceBasedParameters small;
   small.max_cases = 2;
-  rli::BuiltAgent built = rli::make_instance_based_agent(c, small);
+  rli::SarsaAgent<rli::InstanceBased> agent(rli::SarsaParameters{}, sp, small, rli::Random(1, 2));
   rli::DoubleIntegrator env;
   Sim sim;
-  sim.init(*built.agent, env);
+  sim.init(agent, env);
   sim.trials(3, 200);
-  BOOST_TEST(built.num_cases() == 2u);
-  BOOST_TEST(rli::memory_full(*built.agent));
-  BOOST_TEST(rli::cases_refused(*built.agent) > 0u);
+  BOOST_TEST(agent.num_cases() == 2u);
+  BOOST_TEST(agent.memory_full());
+  BOOST_TEST(agent.cases_refused() > 0u);
 }

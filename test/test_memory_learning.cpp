@@ -55,10 +55,9 @@ struct Run {
 };
 
 template <class Approximator>
-Run run(const rli::SarsaParameters& sarsa, Approximator approximator, const std::vector<double>& candidates,
-        const rli::Skewing& skewing, std::uint64_t replication) {
-  rli::SarsaAgent<Approximator> agent(sarsa, std::move(approximator), candidates, skewing, 2, -1.0, 1.0,
-                                      rli::Random(1997, replication));
+Run run(const rli::SarsaParameters& sarsa, Approximator approximator, const rli::StateActionSpace& space,
+        std::uint64_t replication) {
+  rli::SarsaAgent<Approximator> agent(sarsa, space, std::move(approximator), rli::Random(1997, replication));
   rli::DoubleIntegrator env;
   CostSimulation sim;
   sim.init(agent, env);
@@ -99,14 +98,13 @@ rli::Skewing nonuniform() {
 template <class Make>
 void check_learning(const char* name, const rli::SarsaParameters& sarsa, const rli::Skewing& skewing, Make make,
                     double last_bound) {
-  const auto candidates = rli::candidate_actions(25, -1.0, 1.0, rli::ActionPlacement::midpoints);
-  std::vector<double> skewed;
-  for (double u : candidates) skewed.push_back(skewing[2](u));
-  const auto skewed_ranges = skewing.skewed_ranges(ranges());
+  const rli::StateActionSpace space(rli::DoubleIntegrator::description_of({}),
+                                    {/*levels=*/25, rli::ActionPlacement::midpoints}, skewing);
   double first = 0.0, last = 0.0;
   int full_trials = 0;  // trials of the last kLastTrials that ran all 200 steps
   for (int rep = 0; rep < kReplications; ++rep) {
-    const Run r = run(sarsa, make(skewed_ranges, skewed), candidates, skewing, static_cast<std::uint64_t>(rep));
+    const Run r = run(sarsa, make(space.skewed_ranges(), space.skewed_candidates()), space,
+                      static_cast<std::uint64_t>(rep));
     std::printf("%s replication %d: trial 1 cost %.4f steps %lld; trial %d cost %.4f steps %lld; %zu cases\n", name,
                 rep, r.cost.front(), static_cast<long long>(r.steps.front()), kTrials, r.cost.back(),
                 static_cast<long long>(r.steps.back()), r.cases);

@@ -13,13 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "bench/bench_agents.h"
+#include "experiments/bench/bench_agents.h"
 #include "experiments/lib/config.h"
 #include "experiments/lib/runner.h"
 
 namespace {
 
 using namespace rli;
+using bench::AgentContext;
+using bench::make_agent_context;
 
 constexpr int kReplications = 3;
 constexpr int kTrials = 12;
@@ -70,7 +72,6 @@ void check_cmac(const std::string& environment, const std::string& skewing) {
   }
 }
 
-#ifdef RLI_BENCH_MEMORY
 // The memory-based approximators: the grid search and the one-step search
 // that finds the state's neighbours once against a scan of the whole memory
 // and value() per candidate (bench::NaiveMemory).
@@ -113,11 +114,9 @@ void check_instance_based(const std::string& environment, const std::string& ske
 void check_case_based(const std::string& environment, const std::string& skewing) {
   check_memory(environment, "case_based", skewing, bench::make_case_based, bench::make_naive_case_based);
 }
-#endif
 
 }  // namespace
 
-#ifdef RLI_BENCH_MEMORY
 BOOST_AUTO_TEST_CASE(instance_based_double_integrator_uniform) { check_instance_based("double_integrator", "uniform"); }
 BOOST_AUTO_TEST_CASE(instance_based_double_integrator_nonuniform) {
   check_instance_based("double_integrator", "nonuniform");
@@ -128,7 +127,6 @@ BOOST_AUTO_TEST_CASE(case_based_double_integrator_uniform) { check_case_based("d
 BOOST_AUTO_TEST_CASE(case_based_double_integrator_nonuniform) { check_case_based("double_integrator", "nonuniform"); }
 BOOST_AUTO_TEST_CASE(case_based_pendulum_uniform) { check_case_based("pendulum", "uniform"); }
 BOOST_AUTO_TEST_CASE(case_based_pendulum_nonuniform) { check_case_based("pendulum", "nonuniform"); }
-#endif
 
 BOOST_AUTO_TEST_CASE(cmac_double_integrator_uniform) { check_cmac("double_integrator", "uniform"); }
 BOOST_AUTO_TEST_CASE(cmac_double_integrator_nonuniform) { check_cmac("double_integrator", "nonuniform"); }
@@ -148,8 +146,8 @@ BOOST_AUTO_TEST_CASE(cmac_search_after_learning) {
   const NaiveCmac& n = naive->approximator();
   const std::size_t C = f.num_candidates();
   BOOST_TEST_REQUIRE(n.num_candidates() == C);
-  const auto ranges = ctx.skewed_ranges();
-  const auto candidates = ctx.skewed_candidates();
+  const auto ranges = ctx.space.skewed_ranges();
+  const auto candidates = ctx.space.skewed_candidates();
   Random random(7, 0);
   std::vector<double> qf(C), qn(C);
   for (int k = 0; k < 200; ++k) {

@@ -36,15 +36,16 @@ Agent make_agent(double epsilon = 0.0, std::uint64_t seed = 3) {
   // actions 0.25 and 0.75 have a tile each.
   rli::CmacParameters p;
   p.groups = {{1, {0, 1}, {1, 2}}};
-  const std::vector<rli::VariableRange> ranges{{"x", 0.0, 1.0, false}, {"u", 0.0, 1.0, false}};
-  rli::Cmac cmac(p, ranges, 1, {0.25, 0.75});
+  // Two candidate actions, the midpoints 0.25 and 0.75 of [0, 1].
+  const rli::StateActionSpace space({{{"x", 0.0, 1.0, false}}, {{"u", 0.0, 1.0, false}}},
+                                    {/*levels=*/2, rli::ActionPlacement::midpoints});
   rli::SarsaParameters s;
   s.alpha = 0.5;
   s.gamma = 0.9;
   s.lambda = 0.8;
   s.epsilon = epsilon;
   s.trace_cutoff = 0.0;
-  return Agent(s, std::move(cmac), {0.25, 0.75}, rli::Skewing::uniform(2), 1, 0.0, 1.0, rli::Random(seed));
+  return Agent(s, space, p, rli::Random(seed));
 }
 
 // The tile of action u at x = 0.5: x has tiles {0, 1}, so u's coordinate has stride 2.

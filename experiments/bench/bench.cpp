@@ -27,7 +27,7 @@
 #include <thread>
 #include <vector>
 
-#include "bench/bench_agents.h"
+#include "experiments/bench/bench_agents.h"
 #include "experiments/lib/cli.h"
 #include "experiments/lib/config.h"
 #include "experiments/lib/paper_configurations.h"
@@ -220,17 +220,17 @@ Measurement measure(const rli::ExperimentConfig& c, const std::string& variant, 
   m.id = c.id();
   m.environment = c.environment;
   m.approximator = c.approximator;
-  m.skewing = c.skewing;
+  m.skewing = to_string(c.skewing);
   m.variant = variant;
   m.warmup = o.warmup;
   m.timed = o.timed;
   m.repeats = o.repeats;
 
-  using A = decltype(make(std::declval<const AgentContext&>()));
+  using A = decltype(make(std::declval<const rli::bench::AgentContext&>()));
   std::vector<double> rates;
   std::vector<double> points;  // visited points after the warm-up (skewed state + action)
   std::unique_ptr<A> warmed;   // the approximator after the warm-up
-  const AgentContext ctx = make_agent_context(c, 0);
+  const rli::bench::AgentContext ctx = rli::bench::make_agent_context(c, 0);
   for (int r = 0; r < o.repeats; ++r) {
     // Deterministic: every repetition repeats the same warm-up and the same timed trials.
     auto agent = bench::make_sarsa(ctx, make(ctx));
@@ -250,8 +250,8 @@ Measurement measure(const rli::ExperimentConfig& c, const std::string& variant, 
     rates.push_back(static_cast<double>(m.steps_timed) / seconds);
     if (r == 0) {  // the points of one more trial, for the micro-benchmarks
       sim.recording = &points;
-      sim.skewing = &ctx.skewing;
-      sim.state_size = ctx.state_size;
+      sim.skewing = &ctx.space.skewing();
+      sim.state_size = ctx.space.state_size();
       sim.run_trial(c.max_steps);
       sim.recording = nullptr;
     }
@@ -259,10 +259,10 @@ Measurement measure(const rli::ExperimentConfig& c, const std::string& variant, 
   m.steps_per_second = median(rates);
   m.ns_per_step = 1e9 / m.steps_per_second;
 
-  const std::size_t dim = ctx.state_size + 1;
+  const std::size_t dim = ctx.space.size();
   const std::size_t n_points = points.size() / dim;
   if (n_points == 0) return m;
-  const std::vector<double> cand = ctx.skewed_candidates();
+  const std::vector<double> cand = ctx.space.skewed_candidates();
   const std::size_t C = cand.size();
   // value(): at every visited state, each candidate action in turn.
   {
@@ -271,7 +271,7 @@ Measurement measure(const rli::ExperimentConfig& c, const std::string& variant, 
     for (std::size_t i = 0; i < n_points; ++i)
       for (std::size_t k = 0; k < C; ++k) {
         queries.insert(queries.end(), points.begin() + static_cast<std::ptrdiff_t>(i * dim),
-                       points.begin() + static_cast<std::ptrdiff_t>(i * dim + ctx.state_size));
+                       points.begin() + static_cast<std::ptrdiff_t>(i * dim + ctx.space.state_size()));
         queries.push_back(cand[k]);
       }
     double sum = 0.0;

@@ -4,7 +4,7 @@
 // configuration, the fast implementation the experiments use and the
 // straightforward one (agents/naive_cmac.h; for the memory-based
 // approximators, neighbours by a scan of the whole memory and every
-// candidate evaluated on its own), built from the same AgentContext so that
+// candidate evaluated on its own), built from the same AgentContext (space and random stream) so that
 // both see the same skewing, candidates and random stream.
 
 #include <cstdint>
@@ -15,21 +15,29 @@
 #include "agents/cmac.h"
 #include "agents/naive_cmac.h"
 #include "agents/sarsa_agent.h"
-#include "experiments/lib/agent_factory.h"
+#include "experiments/lib/cmac_options.h"
 #include "experiments/lib/config.h"
 #include "experiments/lib/factory.h"
 #include "rlinterface/environment.h"
 #include "rlinterface/simulation.h"
 
-#if __has_include("agents/instance_based.h") && __has_include("agents/case_based.h")
-#define RLI_BENCH_MEMORY 1
 #include "agents/case_based.h"
 #include "agents/instance_based.h"
-#endif
 
 namespace rli::bench {
 
-#ifdef RLI_BENCH_MEMORY
+// What the fast and the naive agent of one replication are built from: the
+// same space (skewing, candidates) and the same random stream.
+struct AgentContext {
+  SarsaParameters sarsa;
+  StateActionSpace space;
+  Random random;
+};
+
+inline AgentContext make_agent_context(const ExperimentConfig& c, std::uint64_t replication) {
+  return {c.sarsa, make_space(c), Random(c.seed, replication)};
+}
+
 // The naive memory-based approximator: built with the brute-force neighbour
 // search (a scan of the whole memory) and evaluating every candidate action
 // on its own (evaluate_candidates_naive: value() per candidate).
@@ -40,51 +48,45 @@ class NaiveMemory : public M {
   void evaluate_candidates(const double* state, double* q) const { M::evaluate_candidates_naive(state, q); }
 };
 
-// The configuration's memory-based parameters once ExperimentConfig has
-// them (lib/config.h), else the approximators' defaults (Tables 2 and 3).
-template <class Config>
-InstanceBasedParameters instance_parameters(const Config& c) {
-  if constexpr (requires { c.instance; }) return c.instance;
-  else return InstanceBasedParameters{};
+inline InstanceBasedParameters instance_parameters(const ExperimentConfig& c) {
+  return c.approximator_parameters<InstanceBasedParameters>("instance_based");
 }
-template <class Config>
-CaseBasedParameters case_parameters(const Config& c) {
-  if constexpr (requires { c.case_based; }) return c.case_based;
-  else return CaseBasedParameters{};
+inline CaseBasedParameters case_parameters(const ExperimentConfig& c) {
+  return c.approximator_parameters<CaseBasedParameters>("case_based");
 }
 
 inline InstanceBased make_instance_based(const ExperimentConfig& c, const AgentContext& ctx) {
-  return InstanceBased(instance_parameters(c), ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates());
+  return InstanceBased(instance_parameters(c), ctx.space);
 }
 inline NaiveMemory<InstanceBased> make_naive_instance_based(const ExperimentConfig& c, const AgentContext& ctx) {
   InstanceBasedParameters p = instance_parameters(c);
   p.search = NeighbourSearch::brute;
-  return NaiveMemory<InstanceBased>(p, ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates());
+  return NaiveMemory<InstanceBased>(p, ctx.space);
 }
 inline CaseBased make_case_based(const ExperimentConfig& c, const AgentContext& ctx) {
-  return CaseBased(case_parameters(c), ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates(),
-                   ctx.skewing[ctx.state_size]);
+  return CaseBased(case_parameters(c), ctx.space);
 }
 inline NaiveMemory<CaseBased> make_naive_case_based(const ExperimentConfig& c, const AgentContext& ctx) {
   CaseBasedParameters p = case_parameters(c);
   p.search = NeighbourSearch::brute;
-  return NaiveMemory<CaseBased>(p, ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates(),
-                                ctx.skewing[ctx.state_size]);
+  return NaiveMemory<CaseBased>(p, ctx.space);
 }
-#endif
 
 template <class A>
 std::unique_ptr<SarsaAgent<A>> make_sarsa(const AgentContext& ctx, A approximator) {
-  return std::make_unique<SarsaAgent<A>>(ctx.sarsa, std::move(approximator), ctx.candidates, ctx.skewing,
-                                         ctx.state_size, ctx.action_min, ctx.action_max, ctx.random);
+  return std::make_unique<SarsaAgent<A>>(ctx.sarsa, ctx.space, std::move(approximator), ctx.random);
+}
+
+inline CmacParameters cmac_parameters(const ExperimentConfig& c, const AgentContext& ctx) {
+  return rli::cmac_parameters(c.approximator_parameters<CmacOptions>("cmac"), ctx.space);
 }
 
 inline Cmac make_fast_cmac(const ExperimentConfig& c, const AgentContext& ctx) {
-  return Cmac(make_cmac_parameters(c), ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates());
+  return Cmac(cmac_parameters(c, ctx), ctx.space);
 }
 
 inline NaiveCmac make_naive_cmac(const ExperimentConfig& c, const AgentContext& ctx) {
-  return NaiveCmac(make_cmac_parameters(c), ctx.skewed_ranges(), ctx.state_size, ctx.skewed_candidates());
+  return NaiveCmac(cmac_parameters(c, ctx), ctx.space);
 }
 
 // Calls f(variant, maker) for the fast ("fast") and the naive ("naive")
@@ -97,7 +99,6 @@ bool for_each_variant(const ExperimentConfig& c, F&& f) {
     f(std::string("naive"), [&c](const AgentContext& ctx) { return make_naive_cmac(c, ctx); });
     return true;
   }
-#ifdef RLI_BENCH_MEMORY
   if (c.approximator == "instance_based") {
     f(std::string("fast"), [&c](const AgentContext& ctx) { return make_instance_based(c, ctx); });
     f(std::string("naive"), [&c](const AgentContext& ctx) { return make_naive_instance_based(c, ctx); });
@@ -108,7 +109,6 @@ bool for_each_variant(const ExperimentConfig& c, F&& f) {
     f(std::string("naive"), [&c](const AgentContext& ctx) { return make_naive_case_based(c, ctx); });
     return true;
   }
-#endif
   return false;
 }
 

@@ -4,6 +4,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(rli_fuzz LANGUAGES CXX)
 set(BUILD_TESTING OFF)
+set(RLI_BUILD_EXPERIMENTS ON CACHE BOOL "the fuzz targets need the experiment library" FORCE)
 set(CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS} -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. rli EXCLUDE_FROM_ALL)
 

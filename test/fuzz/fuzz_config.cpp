@@ -37,8 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     rli::ExperimentConfig c = rli::config_from_file(temp_path());
-    if (c.approximator == "cmac") (void)rli::make_cmac_parameters(c);
-    if (c.approximator != "lqr") (void)rli::make_agent_context(c, 0);
+    (void)rli::make_agent(c, 0);  // the environment, its space and the agent, as a run builds them
   } catch (const rli::cli::UsageError&) {
   } catch (const std::invalid_argument&) {
   }
