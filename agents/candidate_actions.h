@@ -14,7 +14,6 @@ namespace rli {
 
 enum class ActionPlacement { midpoints, endpoints };
 
-ActionPlacement parse_action_placement(const std::string& name);  // throws on unknown names
 std::vector<double> candidate_actions(int levels, double lo, double hi, ActionPlacement placement);
 
 }  // namespace rli

@@ -19,23 +19,13 @@ constexpr std::size_t kMaxCasesLimit = 100000000;
 constexpr int kMaxActions = 1000;
 
 [[noreturn]] void bad(const std::string& name, const std::string& value, const std::string& accepted) {
-  throw std::invalid_argument("case." + name + " = " + value + " is out of range; accepted: " + accepted);
+  throw std::invalid_argument(name + " = " + value + " is out of range; accepted: " + accepted);
 }
 
 }  // namespace
 
-ActionTrace parse_action_trace(const std::string& s, const std::string& option) {
-  if (s == "printed") return ActionTrace::printed;
-  if (s == "gradient") return ActionTrace::gradient;
-  memory_detail::bad_choice(option, s, "printed (eq. 23 as printed), gradient (the derivative of eqs. 18-19)");
-}
 std::string to_string(ActionTrace a) { return a == ActionTrace::printed ? "printed" : "gradient"; }
 
-ActionSpacing parse_action_spacing(const std::string& s, const std::string& option) {
-  if (s == "skewed") return ActionSpacing::skewed;
-  if (s == "raw") return ActionSpacing::raw;
-  memory_detail::bad_choice(option, s, "skewed, raw");
-}
 std::string to_string(ActionSpacing a) { return a == ActionSpacing::skewed ? "skewed" : "raw"; }
 
 void CaseBasedParameters::validate() const {
@@ -82,7 +72,7 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   if (!metric_.empty()) {
     if (metric_.size() != S * S) {
       std::ostringstream m;
-      m << "case.metric has " << metric_.size() << " entries; accepted: " << S * S << " (a " << S << "x" << S
+      m << "case-based: metric has " << metric_.size() << " entries; accepted: " << S * S << " (a " << S << "x" << S
         << " matrix, row-major) or none (identity)";
       throw std::invalid_argument(m.str());
     }
@@ -92,7 +82,7 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
     const auto sv = svd.singularValues();
     sigma_min_ = sv.minCoeff();
     if (!(sigma_min_ > 1e-12 * sv.maxCoeff()))
-      throw std::invalid_argument("case.metric must be a non-singular matrix (its distance would not be a metric)");
+      throw std::invalid_argument("case-based: metric must be a non-singular matrix (its distance would not be a metric)");
   }
 
   space_ = SearchCoordinates(ranges_, S + 1, parameters_.scaling, parameters_.wrap_periodic);
@@ -258,7 +248,7 @@ void CaseBased::load(std::istream& in) {
   const auto n = learned_state::read_header(in, "case_based", 3);
   if (n[1] != state_size_ || n[2] != actions_)
     throw std::runtime_error("agent file: case-based cases of another state size or number of actions");
-  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than case.max_cases");
+  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than max_cases");
   const auto coords = learned_state::read_values(in, n[0] * state_size_, "the case-based states");
   const auto values = learned_state::read_values(in, n[0] * stride_, "the case-based values");
   coords_.clear();
@@ -271,7 +261,7 @@ void CaseBased::load(std::istream& in) {
 
 std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const double> qa) {
   if (qa.size() != actions_) throw std::invalid_argument("case-based: add_case needs one value per case action");
-  if (memory_full()) throw std::length_error("case-based: memory is full (case.max_cases)");
+  if (memory_full()) throw std::length_error("case-based: memory is full (max_cases)");
   std::vector<double> point(state, state + state_size_);
   point.push_back(ranges_[state_size_].lo);
   std::vector<double> z(state_size_ + 1);

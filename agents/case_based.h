@@ -46,13 +46,11 @@ namespace rli {
 
 // Eq. 23 as printed (no state-kernel factor) or the gradient of eqs. 18-19.
 enum class ActionTrace { printed, gradient };
-ActionTrace parse_action_trace(const std::string& s, const std::string& option = "action_trace");
 std::string to_string(ActionTrace a);
 
 // Where a case's actions are evenly spaced: over the action range the
 // approximator sees (skewed coordinates) or over the raw action range.
 enum class ActionSpacing { skewed, raw };
-ActionSpacing parse_action_spacing(const std::string& s, const std::string& option = "action_spacing");
 std::string to_string(ActionSpacing a);
 
 struct CaseBasedParameters {

@@ -96,11 +96,11 @@ Cmac::Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::si
   if (parameters_.memory_size == 0) {
     if (next_key > std::numeric_limits<std::uint32_t>::max() / 2)
       throw std::invalid_argument("cmac: " + std::to_string(next_key) +
-                                  " tiles do not fit in memory; set cmac.memory_size to hash them");
+                                  " tiles do not fit in memory; set memory_size to hash them");
     weights_.assign(next_key, parameters_.initial_weight);
   } else {
     if (parameters_.memory_size > std::numeric_limits<std::uint32_t>::max() / 2)
-      throw std::invalid_argument("cmac.memory_size must be < 2^31");
+      throw std::invalid_argument("cmac: memory_size must be < 2^31");
     weights_.assign(parameters_.memory_size, parameters_.initial_weight);
   }
   traces_.resize(weights_.size());

@@ -17,7 +17,7 @@ constexpr std::size_t kInitialReserve = 4096;  // cases reserved up front
 constexpr std::size_t kMaxCasesLimit = 100000000;
 
 [[noreturn]] void bad(const std::string& name, const std::string& value, const std::string& accepted) {
-  throw std::invalid_argument("instance." + name + " = " + value + " is out of range; accepted: " + accepted);
+  throw std::invalid_argument(name + " = " + value + " is out of range; accepted: " + accepted);
 }
 
 }  // namespace
@@ -213,7 +213,7 @@ void InstanceBased::save(std::ostream& out) const {
 void InstanceBased::load(std::istream& in) {
   const auto n = learned_state::read_header(in, "instance_based", 2);
   if (n[1] != dims_) throw std::runtime_error("agent file: instance-based cases of another dimension");
-  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than instance.max_cases");
+  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than max_cases");
   const auto coords = learned_state::read_values(in, n[0] * dims_, "the instance-based cases");
   const auto values = learned_state::read_values(in, n[0], "the instance-based values");
   coords_.clear();
@@ -224,7 +224,7 @@ void InstanceBased::load(std::istream& in) {
 }
 
 std::uint32_t InstanceBased::add_case(const double* point, double q) {
-  if (memory_full()) throw std::length_error("instance-based: memory is full (instance.max_cases)");
+  if (memory_full()) throw std::length_error("instance-based: memory is full (max_cases)");
   std::vector<double> z(dims_);
   space_.map(point, z.data());
   return append(z.data(), q);

@@ -39,54 +39,16 @@ enum class CaseAddition { before, after };
 // not depend on the search.
 enum class NeighbourSearch { grid, brute };
 
-namespace memory_detail {
-
-[[noreturn]] inline void bad_choice(const std::string& option, const std::string& value, const std::string& accepted) {
-  throw std::invalid_argument(option + " = '" + value + "' is not accepted; accepted: " + accepted);
-}
-
-}  // namespace memory_detail
-
-inline KernelForm parse_kernel_form(const std::string& s, const std::string& option = "kernel") {
-  if (s == "exp_d2_tau2") return KernelForm::exp_d2_tau2;
-  if (s == "exp_d2_tau") return KernelForm::exp_d2_tau;
-  memory_detail::bad_choice(option, s, "exp_d2_tau2 (exp(-d^2/tau^2)), exp_d2_tau (exp(-d^2/tau))");
-}
 inline std::string to_string(KernelForm k) { return k == KernelForm::exp_d2_tau2 ? "exp_d2_tau2" : "exp_d2_tau"; }
 
-inline ThresholdMode parse_threshold_mode(const std::string& s, const std::string& option = "threshold") {
-  if (s == "distance") return ThresholdMode::distance;
-  if (s == "squared") return ThresholdMode::squared;
-  memory_detail::bad_choice(option, s, "distance, squared");
-}
 inline std::string to_string(ThresholdMode t) { return t == ThresholdMode::distance ? "distance" : "squared"; }
 
-inline DistanceScaling parse_distance_scaling(const std::string& s, const std::string& option = "scaling") {
-  if (s == "raw") return DistanceScaling::raw;
-  if (s == "range") return DistanceScaling::range;
-  memory_detail::bad_choice(option, s, "raw, range");
-}
 inline std::string to_string(DistanceScaling d) { return d == DistanceScaling::raw ? "raw" : "range"; }
 
-inline NewCaseValue parse_new_case_value(const std::string& s, const std::string& option = "initial_value") {
-  if (s == "zero") return NewCaseValue::zero;
-  if (s == "estimate") return NewCaseValue::estimate;
-  memory_detail::bad_choice(option, s, "zero, estimate");
-}
 inline std::string to_string(NewCaseValue v) { return v == NewCaseValue::zero ? "zero" : "estimate"; }
 
-inline CaseAddition parse_case_addition(const std::string& s, const std::string& option = "add") {
-  if (s == "before") return CaseAddition::before;
-  if (s == "after") return CaseAddition::after;
-  memory_detail::bad_choice(option, s, "before, after");
-}
 inline std::string to_string(CaseAddition a) { return a == CaseAddition::before ? "before" : "after"; }
 
-inline NeighbourSearch parse_neighbour_search(const std::string& s, const std::string& option = "search") {
-  if (s == "grid") return NeighbourSearch::grid;
-  if (s == "brute") return NeighbourSearch::brute;
-  memory_detail::bad_choice(option, s, "grid, brute");
-}
 inline std::string to_string(NeighbourSearch n) { return n == NeighbourSearch::grid ? "grid" : "brute"; }
 
 // A case found near a query: its index and squared distance.

@@ -8,7 +8,7 @@ namespace rli {
 
 void SarsaParameters::validate() const {
   auto bad = [](const std::string& name, double v, const std::string& range) {
-    throw std::invalid_argument("sarsa." + name + " = " + std::to_string(v) + " is out of range; accepted: " + range);
+    throw std::invalid_argument(name + " = " + std::to_string(v) + " is out of range; accepted: " + range);
   };
   if (!(alpha > 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, "alpha > 0");
   if (!(gamma >= 0.0 && gamma <= 1.0)) bad("gamma", gamma, "[0, 1]");

@@ -8,7 +8,7 @@
 namespace rli {
 
 void DoubleIntegratorParameters::validate() const {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("double_integrator." + what); };
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
   if (!(dt > 0.0)) fail("dt must be > 0");
   if (substeps < 1) fail("substeps must be >= 1");
   if (!(a_min < a_max)) fail("a_min must be < a_max");

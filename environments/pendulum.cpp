@@ -9,7 +9,7 @@
 namespace rli {
 
 void PendulumParameters::validate() const {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("pendulum." + what); };
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
   if (!(dt > 0.0)) fail("dt must be > 0");
   if (substeps < 1) fail("substeps must be >= 1");
   if (!(alpha_min < alpha_max)) fail("alpha_min must be < alpha_max");

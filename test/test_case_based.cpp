@@ -349,14 +349,12 @@ BOOST_AUTO_TEST_CASE(parameters_are_validated) {
   bad([](auto& p) { p.metric = {1.0, 2.0, 3.0}; });          // not 2x2
   bad([](auto& p) { p.metric = {1.0, 1.0, 1.0, 1.0}; });     // singular
   BOOST_CHECK_NO_THROW(rli::CaseBasedParameters{}.validate());
-  BOOST_CHECK_THROW(rli::parse_action_trace("as_printed"), std::invalid_argument);
-  BOOST_CHECK_THROW(rli::parse_action_spacing("uniform"), std::invalid_argument);
   try {
     auto p = rli::CaseBasedParameters::paper_text();
     p.rho = 2.0;
     p.validate();
   } catch (const std::invalid_argument& e) {
-    BOOST_TEST(std::string(e.what()).find("case.rho") != std::string::npos);
+    BOOST_TEST(std::string(e.what()).find("rho = ") != std::string::npos);
     BOOST_TEST(std::string(e.what()).find("[0, 1]") != std::string::npos);
   }
 }

@@ -298,14 +298,11 @@ BOOST_AUTO_TEST_CASE(parameters_are_validated) {
   BOOST_CHECK_NO_THROW(rli::InstanceBasedParameters{}.validate());
   BOOST_CHECK_THROW(rli::InstanceBased({}, double_integrator_ranges(), 3, candidates()), std::invalid_argument);
   BOOST_CHECK_THROW(rli::InstanceBased({}, double_integrator_ranges(), 2, {}), std::invalid_argument);
-  BOOST_CHECK_THROW(rli::parse_kernel_form("gauss"), std::invalid_argument);
-  BOOST_CHECK_THROW(rli::parse_threshold_mode("dist"), std::invalid_argument);
-  BOOST_CHECK_THROW(rli::parse_neighbour_search("kdtree"), std::invalid_argument);
   try {
     auto p = rli::InstanceBasedParameters::paper_text();
     p.tau_k = -1.0;
     p.validate();
   } catch (const std::invalid_argument& e) {
-    BOOST_TEST(std::string(e.what()).find("instance.tau_k") != std::string::npos);
+    BOOST_TEST(std::string(e.what()).find("tau_k = ") != std::string::npos);
   }
 }

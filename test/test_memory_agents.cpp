@@ -1,15 +1,17 @@
 #define BOOST_TEST_MODULE memory_agents
 #include <boost/test/unit_test.hpp>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "agents/candidate_actions.h"
 #include "environments/double_integrator.h"
+#include "experiments/lib/config.h"
 #include "experiments/lib/memory_agents.h"
 #include "agents/sarsa_agent.h"
 #include "rlinterface/simulation.h"
-
-namespace po = boost::program_options;
 
 namespace {
 
@@ -18,17 +20,18 @@ struct Parsed {
   rli::CaseBasedParameters case_based;
 };
 
-// Parses `args` as a command line into fresh parameter structs.
+// Parses `args` as a command line, through the experiment layer's
+// configuration (an empty INI file, then `args`), into parameter structs.
 Parsed parse(std::vector<std::string> args) {
-  Parsed p;
-  po::options_description all;
-  rli::add_instance_based_options(all, p.instance);
-  rli::add_case_based_options(all, p.case_based);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).run(), vm);
-  po::notify(vm);
-  rli::finish_memory_options(p.instance, p.case_based);
-  return p;
+  const auto ini = std::filesystem::temp_directory_path() / ("rli_memory_agents_" + std::to_string(::getpid()) + ".ini");
+  std::ofstream(ini) << "";
+  struct Remove {
+    std::filesystem::path p;
+    ~Remove() { std::filesystem::remove(p); }
+  } remove{ini};
+  const rli::ExperimentConfig c = rli::config_from_file(ini.string(), args);
+  return {c.approximator_parameters<rli::InstanceBasedParameters>("instance_based"),
+          c.approximator_parameters<rli::CaseBasedParameters>("case_based")};
 }
 
 // The double integrator with the non-uniform skewing of Tables 2 and 3.
@@ -99,13 +102,16 @@ BOOST_AUTO_TEST_CASE(bad_values_name_the_option) {
   auto message = [](std::vector<std::string> args) -> std::string {
     try {
       parse(std::move(args));
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::exception& e) {
       return e.what();
     }
     return "";
   };
   BOOST_TEST(message({"--instance.kernel=gauss"}).find("instance.kernel") != std::string::npos);
   BOOST_TEST(message({"--case.threshold=sq"}).find("case.threshold") != std::string::npos);
+  BOOST_TEST(message({"--instance.search=kdtree"}).find("instance.search") != std::string::npos);
+  BOOST_TEST(message({"--case.action_trace=as_printed"}).find("case.action_trace") != std::string::npos);
+  BOOST_TEST(message({"--case.action_spacing=uniform"}).find("case.action_spacing") != std::string::npos);
   BOOST_TEST(message({"--instance.tau_k=0"}).find("instance.tau_k") != std::string::npos);
   BOOST_TEST(message({"--case.rho=1.5"}).find("case.rho") != std::string::npos);
   BOOST_TEST(message({"--case.actions=0"}).find("case.actions") != std::string::npos);

@@ -28,7 +28,7 @@ struct DriftParameters {
   double drift = 0.05;
   double penalty = 10.0;
   void validate() const {
-    if (!(drift >= 0.0) || !std::isfinite(drift)) throw std::invalid_argument("drift.drift must be >= 0");
+    if (!(drift >= 0.0) || !std::isfinite(drift)) throw std::invalid_argument("drift must be >= 0");
   }
 };
 

@@ -22,9 +22,9 @@ struct MountainCarParameters {
   double gravity = 0.0025;  // the hill's pull: -gravity cos(3 p)
   double p0 = -0.5;         // start position (at rest, in the valley)
   void validate() const {
-    if (!(thrust > 0.0) || !std::isfinite(thrust)) throw std::invalid_argument("mountain_car.thrust must be > 0");
-    if (!(gravity >= 0.0) || !std::isfinite(gravity)) throw std::invalid_argument("mountain_car.gravity must be >= 0");
-    if (!(p0 >= -1.2 && p0 < 0.5)) throw std::invalid_argument("mountain_car.p0 must be in [-1.2, 0.5)");
+    if (!(thrust > 0.0) || !std::isfinite(thrust)) throw std::invalid_argument("thrust must be > 0");
+    if (!(gravity >= 0.0) || !std::isfinite(gravity)) throw std::invalid_argument("gravity must be >= 0");
+    if (!(p0 >= -1.2 && p0 < 0.5)) throw std::invalid_argument("p0 must be in [-1.2, 0.5)");
   }
 };
 

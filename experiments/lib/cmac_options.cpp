@@ -73,7 +73,7 @@ std::vector<TilingGroup> parse_tiling_groups(const std::string& spec, const std:
 
 void CmacOptions::validate() const {
   if (intervals < 1 || intervals > 100000)
-    throw std::invalid_argument("cmac.intervals = " + std::to_string(intervals) + " is not accepted; accepted: 1 to 100000");
+    throw std::invalid_argument("intervals = " + std::to_string(intervals) + " is not accepted; accepted: 1 to 100000");
 }
 
 void add_cmac_options(OptionGroup& o, CmacOptions& c) {

@@ -86,13 +86,17 @@ void ExperimentConfig::validate() const {
   if (threads < 0 || threads > 1024) bad("threads", std::to_string(threads), "0 (all cores) to 1024");
   if (candidates.levels < 1 || candidates.levels > 100000)
     bad("sarsa.action_levels", std::to_string(candidates.levels), "1 to 100000");
-  try {
-    sarsa.validate();
-    for (const auto& [name, s] : environments.items()) s->validate();
-    for (const auto& [name, s] : approximators.items()) s->validate();
-  } catch (const std::invalid_argument& e) {
-    throw cli::UsageError(e.what());
-  }
+  // validate() names the field; the option is section.field.
+  auto check = [](const std::string& section, const auto& validate) {
+    try {
+      validate();
+    } catch (const std::invalid_argument& e) {
+      throw cli::UsageError(section + "." + e.what());
+    }
+  };
+  check("sarsa", [&] { sarsa.validate(); });
+  for (const auto& [name, s] : environments.items()) check(name, [&] { s->validate(); });
+  for (const auto& [name, s] : approximators.items()) check(approximator_type(name).section, [&] { s->validate(); });
 }
 
 namespace {

@@ -27,7 +27,10 @@ StateActionSpace make_space(const ExperimentConfig& c) {
     const auto variables = d.variables();
     if (c.skew_exponents.size() != variables.size()) {
       std::string text;
-      for (double k : c.skew_exponents) text += (text.empty() ? "" : ",") + cli::format_number(k);
+      for (double k : c.skew_exponents) {
+        text += text.empty() ? "" : ",";
+        text += cli::format_number(k);
+      }
       throw cli::UsageError("skew_exponents = " + text + " needs " + std::to_string(variables.size()) +
                             " values (one per state variable and the action)");
     }

@@ -15,6 +15,59 @@ namespace rli {
 
 namespace {
 
+// The option text of each enumeration (the names are the agents' to_string).
+[[noreturn]] void bad_choice(const std::string& option, const std::string& value, const std::string& accepted) {
+  throw std::invalid_argument(option + " = '" + value + "' is not accepted; accepted: " + accepted);
+}
+
+KernelForm parse_kernel_form(const std::string& s, const std::string& option) {
+  if (s == "exp_d2_tau2") return KernelForm::exp_d2_tau2;
+  if (s == "exp_d2_tau") return KernelForm::exp_d2_tau;
+  bad_choice(option, s, "exp_d2_tau2 (exp(-d^2/tau^2)), exp_d2_tau (exp(-d^2/tau))");
+}
+
+ThresholdMode parse_threshold_mode(const std::string& s, const std::string& option) {
+  if (s == "distance") return ThresholdMode::distance;
+  if (s == "squared") return ThresholdMode::squared;
+  bad_choice(option, s, "distance, squared");
+}
+
+DistanceScaling parse_distance_scaling(const std::string& s, const std::string& option) {
+  if (s == "raw") return DistanceScaling::raw;
+  if (s == "range") return DistanceScaling::range;
+  bad_choice(option, s, "raw, range");
+}
+
+NewCaseValue parse_new_case_value(const std::string& s, const std::string& option) {
+  if (s == "zero") return NewCaseValue::zero;
+  if (s == "estimate") return NewCaseValue::estimate;
+  bad_choice(option, s, "zero, estimate");
+}
+
+CaseAddition parse_case_addition(const std::string& s, const std::string& option) {
+  if (s == "before") return CaseAddition::before;
+  if (s == "after") return CaseAddition::after;
+  bad_choice(option, s, "before, after");
+}
+
+NeighbourSearch parse_neighbour_search(const std::string& s, const std::string& option) {
+  if (s == "grid") return NeighbourSearch::grid;
+  if (s == "brute") return NeighbourSearch::brute;
+  bad_choice(option, s, "grid, brute");
+}
+
+ActionTrace parse_action_trace(const std::string& s, const std::string& option) {
+  if (s == "printed") return ActionTrace::printed;
+  if (s == "gradient") return ActionTrace::gradient;
+  bad_choice(option, s, "printed (eq. 23 as printed), gradient (the derivative of eqs. 18-19)");
+}
+
+ActionSpacing parse_action_spacing(const std::string& s, const std::string& option) {
+  if (s == "skewed") return ActionSpacing::skewed;
+  if (s == "raw") return ActionSpacing::raw;
+  bad_choice(option, s, "skewed, raw");
+}
+
 // A string option converted into `field` by `parse` when po::notify runs.
 template <class T, class Parse, class Show>
 po::typed_value<std::string>* choice(T& field, Parse parse, Show show, const std::string& option) {
@@ -138,13 +191,6 @@ void add_case_based_options(po::options_description& options, CaseBasedParameter
        "memory bound (1 to 100000000); once reached no case is added and the refusals are counted")
       ("case.search", choice(p.search, parse_neighbour_search, [](NeighbourSearch n) { return to_string(n); }, "case.search"),
        "grid: uniform grid over the state variables | brute: scan the whole memory (same results, slower)");
-}
-
-void finish_instance_based_options(const InstanceBasedParameters& p) { p.validate(); }
-void finish_case_based_options(const CaseBasedParameters& p) { p.validate(); }
-void finish_memory_options(const InstanceBasedParameters& instance, const CaseBasedParameters& case_based) {
-  finish_instance_based_options(instance);
-  finish_case_based_options(case_based);
 }
 
 }  // namespace rli

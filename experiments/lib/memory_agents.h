@@ -28,11 +28,6 @@ void add_instance_based_options(boost::program_options::options_description& opt
 // case.addition, case.action_trace, case.max_cases, case.search.
 void add_case_based_options(boost::program_options::options_description& options, CaseBasedParameters& p);
 
-// Validate after po::notify (throw std::invalid_argument naming the option).
-void finish_instance_based_options(const InstanceBasedParameters& p);
-void finish_case_based_options(const CaseBasedParameters& p);
-void finish_memory_options(const InstanceBasedParameters& instance, const CaseBasedParameters& case_based);
-
 // "1,1,-1.75,1.75" -> {1, 1, -1.75, 1.75}; "identity" or "" -> {} (the
 // Euclidean distance). Throws std::invalid_argument naming case.metric.
 std::vector<double> parse_metric(const std::string& text);

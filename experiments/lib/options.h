@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,7 +54,8 @@ class OptionGroup {
     std::string shown, accepted;
     for (const auto& [name, value] : names) {
       if (value == field) shown = name;
-      accepted += (accepted.empty() ? "" : ", ") + name;
+      accepted += accepted.empty() ? "" : ", ";
+      accepted += name;
     }
     const std::string option = prefix_ + "." + key;
     add_choice(key, shown, [&field, names, option, accepted](const std::string& s) {

@@ -48,7 +48,10 @@ void add_or_replace(std::vector<T>& list, T type) {
 template <class T>
 std::string names_of(const std::vector<T>& list) {
   std::string s;
-  for (const auto& t : list) s += (s.empty() ? "" : ", ") + t.name;
+  for (const auto& t : list) {
+    s += s.empty() ? "" : ", ";
+    s += t.name;
+  }
   return s;
 }
 

@@ -45,7 +45,9 @@ class ComponentSettings {
   virtual std::unique_ptr<ComponentSettings> clone() const = 0;
   // Declares the options, bound to the parameters held here.
   virtual void declare(OptionGroup& options) = 0;
-  // Throws std::invalid_argument naming the parameter when one is out of range.
+  // Throws std::invalid_argument when a parameter is out of range, its
+  // message starting with the parameter's name ("dt must be > 0"); the
+  // experiment layer prefixes the option section ("pendulum.dt must be > 0").
   virtual void validate() const = 0;
 
   // The parameters, typed: throws std::logic_error for the wrong type.
