@@ -4,13 +4,15 @@
 #   make run        the main job: reproduce the paper's tables and figures into results/
 #   make bench      the benchmark suite
 #   make check-sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
+#   make install PREFIX=P   install the libraries, headers and the rli CMake package into P
 #   make clean      remove the build folders
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 RESULTS ?= results
 CMAKE_FLAGS ?=
+PREFIX ?= /usr/local
 
-.PHONY: all deps configure check run bench check-sanitize clean
+.PHONY: all deps configure check run bench check-sanitize install clean
 
 all: configure
 	cmake --build $(BUILD) -j$(JOBS)
@@ -34,6 +36,9 @@ check-sanitize: deps
 	@test -f build-sanitize/CMakeCache.txt || cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRLI_SANITIZE=ON
 	cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) -LE slow
+
+install: all
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 clean:
 	rm -rf $(BUILD) build-sanitize

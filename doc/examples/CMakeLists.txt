@@ -15,7 +15,7 @@ if(TARGET rli_build_options)  # inside the project: its warnings too
   link_libraries(rli_build_options)
 endif()
 add_executable(random_walk_example random_walk_example.cpp)
-target_link_libraries(random_walk_example PRIVATE rli::rlinterface)
+target_link_libraries(random_walk_example PRIVATE rli::rlinterface rli::testing)
 
 add_executable(mountain_car_example mountain_car_example.cpp mountain_car.h)
 target_link_libraries(mountain_car_example PRIVATE rli::agents rli::testing)

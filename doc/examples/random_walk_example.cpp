@@ -1,7 +1,8 @@
 // A minimal user of the RL-Interface: a one-dimensional random walk
 // environment and a random agent, written by subclassing Environment and
-// Agent, driven by a Simulation that collects data. Built with the project
-// so it can never rot; it exits non-zero if the protocol misbehaves.
+// Agent, checked by the conformance suite, driven by a Simulation that
+// collects data. Built with the project so it can never rot; it exits
+// non-zero if the protocol misbehaves.
 
 #include <cstdio>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "rlinterface/random.h"
 #include "rlinterface/real_vector.h"
 #include "rlinterface/simulation.h"
+#include "rlinterface/testing/conformance.h"
 
 namespace {
 
@@ -66,6 +68,18 @@ class CountingSimulation final : public rli::Simulation {
 }  // namespace
 
 int main() {
+  // Both pass the conformance suite (the walk is not described: actions come from a sampler).
+  try {
+    rli::testing::check_environment([] { return std::make_unique<RandomWalk>(); }, {}, [](rli::Random& r) {
+      return std::make_unique<rli::RealAction>(rli::RealVector{r.below(2) ? 1.0 : -1.0});
+    });
+    rli::testing::check_agent([](std::uint64_t seed) { return std::make_unique<RandomAgent>(seed); },
+                              [] { return std::make_unique<RandomWalk>(); });
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "random walk: conformance: %s\n", e.what());
+    return 1;
+  }
+
   RandomWalk environment;
   RandomAgent agent(/*seed=*/42);
   CountingSimulation simulation;

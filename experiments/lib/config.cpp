@@ -132,8 +132,10 @@ po::options_description experiment_options(ExperimentConfig& c) {
   using Normalisation = SkewingFunction::Normalisation;
   po::options_description general("Experiment (INI: keys before any section)");
   general.add_options()
-      ("environment", po::value(&c.environment)->default_value(c.environment), environment_list().c_str())
-      ("approximator", po::value(&c.approximator)->default_value(c.approximator), approximator_list().c_str())
+      ("environment", po::value(&c.environment)->default_value(c.environment),
+       ("a registered environment: " + environment_list()).c_str())
+      ("approximator", po::value(&c.approximator)->default_value(c.approximator),
+       ("a registered approximator: " + approximator_list()).c_str())
       ("skewing", po::value<std::string>()->default_value(to_string(c.skewing))->notifier([&c](const std::string& s) {
          if (s == "uniform") c.skewing = SkewingChoice::uniform;
          else if (s == "nonuniform") c.skewing = SkewingChoice::nonuniform;

@@ -83,14 +83,6 @@ ActionPlacement parse_placement(const std::string& s, const std::string& option)
   throw std::invalid_argument(option + " = '" + s + "' is not accepted; accepted: endpoints, midpoints");
 }
 
-// Shortest faithful text for defaults in --help (0.06, not 0.059999...).
-std::string show_double(double v) {
-  std::ostringstream o;
-  o.precision(15);
-  o << v;
-  return o.str();
-}
-
 }  // namespace
 
 std::vector<double> parse_metric(const std::string& text) {
@@ -109,17 +101,17 @@ std::string metric_to_string(const std::vector<double>& m) {
   std::string s;
   for (double v : m) {
     if (!s.empty()) s += ',';
-    s += show_double(v);
+    s += cli::format_number(v);
   }
   return s;
 }
 
 void add_instance_based_options(po::options_description& options, InstanceBasedParameters& p) {
   options.add_options()
-      ("instance.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, show_double(p.tau_d)),
+      ("instance.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, cli::format_number(p.tau_d)),
        "density threshold: a case is added at the visited state-action point when its nearest case is farther "
        "than tau_d (> 0; Table 2: 0.06)")
-      ("instance.tau_k", po::value(&p.tau_k)->default_value(p.tau_k, show_double(p.tau_k)),
+      ("instance.tau_k", po::value(&p.tau_k)->default_value(p.tau_k, cli::format_number(p.tau_k)),
        "smoothing parameter: the cases within tau_k are the neighbours (eq. 13) and tau_k is the kernel's width "
        "(> 0; Table 2: 0.06)")
       ("instance.kernel", choice(p.kernel, parse_kernel_form, [](KernelForm k) { return to_string(k); }, "instance.kernel"),
@@ -148,15 +140,15 @@ void add_instance_based_options(po::options_description& options, InstanceBasedP
 
 void add_case_based_options(po::options_description& options, CaseBasedParameters& p) {
   options.add_options()
-      ("case.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, show_double(p.tau_d)),
+      ("case.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, cli::format_number(p.tau_d)),
        "density threshold on the state distance d^x: a case is added when the nearest case's d^x > tau_d "
        "(> 0; Table 3: 0.075; pendulum: 0.05 in the text, 0.06 in Table 5)")
-      ("case.tau_kx", po::value(&p.tau_kx)->default_value(p.tau_kx, show_double(p.tau_kx)),
+      ("case.tau_kx", po::value(&p.tau_kx)->default_value(p.tau_kx, cli::format_number(p.tau_kx)),
        "state smoothing parameter: neighbours d^x <= tau_kx (eq. 17), width of K^x (> 0; Table 3: 0.085; "
        "Table 5: 0.05)")
-      ("case.tau_ku", po::value(&p.tau_ku)->default_value(p.tau_ku, show_double(p.tau_ku)),
+      ("case.tau_ku", po::value(&p.tau_ku)->default_value(p.tau_ku, cli::format_number(p.tau_ku)),
        "action smoothing parameter: width of K^u (> 0; Tables 3, 5: 0.2)")
-      ("case.rho", po::value(&p.rho)->default_value(p.rho, show_double(p.rho)),
+      ("case.rho", po::value(&p.rho)->default_value(p.rho, cli::format_number(p.rho)),
        "blend between a case's state value and its action values, eq. 18 ([0, 1]; Tables 3, 5: 0.6)")
       ("case.actions", po::value(&p.actions)->default_value(p.actions),
        "actions per case (1 to 1000; Tables 3, 5: 6)")

@@ -1,5 +1,7 @@
 #include "experiments/lib/options.h"
 
+#include "experiments/lib/cli.h"
+
 #include <boost/program_options.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -7,18 +9,6 @@
 namespace po = boost::program_options;
 
 namespace rli {
-
-namespace {
-
-// The shortest text that reads back as v (0.06, not 0.059999...), for --help.
-std::string shown_double(double v) {
-  std::ostringstream o;
-  o.precision(15);
-  o << v;
-  return o.str();
-}
-
-}  // namespace
 
 OptionGroup::OptionGroup(std::string prefix, std::string caption)
     : prefix_(std::move(prefix)), description_(std::make_unique<po::options_description>(caption)) {
@@ -30,7 +20,7 @@ OptionGroup::~OptionGroup() = default;
 
 void OptionGroup::add(const std::string& key, double& field, const std::string& help, const std::string& shown) {
   description_->add_options()(name(key).c_str(),
-                              po::value(&field)->default_value(field, shown.empty() ? shown_double(field) : shown),
+                              po::value(&field)->default_value(field, shown.empty() ? cli::format_number(field) : shown),
                               help.c_str());
 }
 
