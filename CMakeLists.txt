@@ -40,9 +40,10 @@ endif()
 # linked PRIVATE (through $<BUILD_INTERFACE:...> on libraries) so that none of
 # it reaches a parent project or an installed user.
 add_library(rli_build_options INTERFACE)
-target_compile_options(rli_build_options INTERFACE -Wall -Wextra -Wpedantic)
-if(RLI_WERROR)
-  target_compile_options(rli_build_options INTERFACE -Werror)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(rli_build_options INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${RLI_WERROR}>:-Werror>)
+elseif(MSVC)
+  target_compile_options(rli_build_options INTERFACE /W4 $<$<BOOL:${RLI_WERROR}>:/WX>)
 endif()
 if(RLI_NATIVE)
   target_compile_options(rli_build_options INTERFACE -march=native)

@@ -4,18 +4,26 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rli {
 
 void DoubleIntegratorParameters::validate() const {
+  // Every value finite: an infinite bound or step would pass as a result
+  // (a CMAC of one tile, an infinite cost) instead of being refused here.
   auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  auto finite = [&](const char* name, double v) {
+    if (!std::isfinite(v)) fail(std::string(name) + " must be finite");
+  };
+  for (const auto& [name, v] : {std::pair{"dt", dt}, {"a_min", a_min}, {"a_max", a_max}, {"p_bound", p_bound},
+                                {"v_bound", v_bound}, {"failure_penalty", failure_penalty}, {"p0", p0}, {"v0", v0}})
+    finite(name, v);
   if (!(dt > 0.0)) fail("dt must be > 0");
-  if (substeps < 1) fail("substeps must be >= 1");
+  if (substeps < 1 || substeps > 1000000) fail("substeps must be in 1 to 1000000");
   if (!(a_min < a_max)) fail("a_min must be < a_max");
   if (!(p_bound > 0.0)) fail("p_bound must be > 0");
   if (!(v_bound > 0.0)) fail("v_bound must be > 0");
   if (!(failure_penalty >= 0.0)) fail("failure_penalty must be >= 0");
-  if (!std::isfinite(p0) || !std::isfinite(v0)) fail("p0 and v0 must be finite");
 }
 
 DoubleIntegrator::DoubleIntegrator(DoubleIntegratorParameters parameters) : parameters_(parameters) {

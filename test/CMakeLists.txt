@@ -74,5 +74,7 @@ set_tests_properties(robustness_bad_input robustness_resume robustness_divergenc
 # End-to-end: `reproduce --quick` produces every output file, and summary.json has the documented keys.
 rli_add_test(NAME test_reproduce_quick SOURCES ${T}/test_reproduce_quick.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_reproduce_quick PRIVATE
-  REPRODUCE_BINARY="$<TARGET_FILE:reproduce>" QUICK_RESULTS="${CMAKE_CURRENT_BINARY_DIR}/quick_results")
-add_dependencies(test_reproduce_quick reproduce)
+  REPRODUCE_BINARY="$<TARGET_FILE:reproduce>" QUICK_RESULTS="${CMAKE_CURRENT_BINARY_DIR}/quick_results"
+  PENDULUM_CASE_BASED_BINARY="$<TARGET_FILE:pendulum_case_based>"
+  DOUBLE_INTEGRATOR_CMAC_BINARY="$<TARGET_FILE:double_integrator_cmac>")
+add_dependencies(test_reproduce_quick reproduce pendulum_case_based double_integrator_cmac)

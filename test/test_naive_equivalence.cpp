@@ -1,5 +1,5 @@
-// The fast approximators give the same per-trial results as the naive ones
-// (issue 6): SarsaAgent<Cmac> and SarsaAgent<NaiveCmac>, built from the
+// The fast approximators give the same per-trial results as the naive ones:
+// SarsaAgent<Cmac> and SarsaAgent<NaiveCmac>, built from the
 // paper's configurations, agree bit for bit on every trial's cost and steps,
 // for both environments and both skewings, over a few replications. The
 // fast agent built here also matches the runner's (run_replication), so

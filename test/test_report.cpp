@@ -223,10 +223,9 @@ BOOST_AUTO_TEST_CASE(report_tables_from_fixture) {
 }
 
 BOOST_AUTO_TEST_CASE(report_figures_rendered_with_gnuplot) {
-  if (!gnuplot_available("gnuplot")) {
-    BOOST_TEST_MESSAGE("gnuplot not installed: figure rendering not tested");
-    return;
-  }
+  // gnuplot is a build dependency (.ci/install-deps.sh installs gnuplot-nox):
+  // without it the figures of make run are missing, so this fails, not skips.
+  BOOST_TEST_REQUIRE(gnuplot_available("gnuplot"), "gnuplot is not installed (Debian package gnuplot-nox)");
   TempDir tmp;
   write_fixture(tmp.path);
   write_report(tmp.path, options_with_figures(true));

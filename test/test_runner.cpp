@@ -42,6 +42,29 @@ BOOST_AUTO_TEST_CASE(cmac_agent_learns_the_double_integrator) {
   BOOST_TEST(sum / 8 > 1.4293);  // never better than the optimal controller
 }
 
+BOOST_AUTO_TEST_CASE(cmac_agent_learns_the_pendulum_swing_up) {
+  // 8 replications of Table 4's non-uniform CMAC, 100 trials. The
+  // 36-replication run gives 93.7 +- 5.4 (sd 32) at trial 100
+  // (doc/REPRODUCTION.md); the bound 160 is about six standard errors of an
+  // 8-replication mean above it. A pendulum that never swings up costs more
+  // than 1,000 per trial (it hangs at pi^2 per second for 40 s), one that
+  // falls over pays the failure penalty of 2,000.
+  auto c = rli::config_from_file(rli::config_dir() + "/pendulum_cmac.ini",
+                                 {"--replications", "8", "--skewing", "nonuniform"});
+  const auto run = rli::run_experiment(c);
+  double first = 0.0, last = 0.0;
+  for (const auto& rep : run.replications) {
+    BOOST_REQUIRE(rep.finished);
+    BOOST_TEST_REQUIRE(rep.trials.size() == 100u);
+    BOOST_TEST(rep.trials.back().in_bounds);
+    BOOST_TEST(rep.trials.back().steps == 200);
+    first += rep.trials.front().cost / 8;
+    last += rep.trials.back().cost / 8;
+  }
+  BOOST_TEST(last < 160.0);
+  BOOST_TEST(last < first / 3.0);
+}
+
 BOOST_AUTO_TEST_CASE(output_is_identical_for_any_thread_count) {
   const auto dir = temp_dir("threads");
   for (const char* skewing : {"uniform", "nonuniform"}) {

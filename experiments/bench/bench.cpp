@@ -1,4 +1,4 @@
-// bench: the benchmark suite of issue 6. For every approximator of the
+// bench: the benchmark suite. For every approximator of the
 // paper (as far as it is built) on each environment, with the paper's
 // configurations (experiments/configs/<environment>_<approximator>.ini,
 // uniform and non-uniform skewing), it measures
@@ -72,7 +72,7 @@ struct Options {
 };
 
 const char* kHelp =
-    "bench: the benchmark suite (issue 6). Decision steps per second, cost of one Q\n"
+    "bench: the benchmark suite. Decision steps per second, cost of one Q\n"
     "evaluation / one-step search / update, fast vs naive, for every approximator on\n"
     "each environment with the paper's configurations; and the wall time of the full\n"
     "reproduction (Tables 6 and 7, 36 replications) with 1 and 2 threads.\n\n"

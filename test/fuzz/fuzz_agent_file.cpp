@@ -1,4 +1,4 @@
-// libFuzzer target for agent-file loading (--load-agent, issue 7): the input
+// libFuzzer target for agent-file loading (--load-agent): the input
 // is written to a temporary file and read with rli::read_agent_file for a
 // small CMAC and a small instance-based configuration, then every block is
 // loaded into a fresh agent. Documented failures are std::runtime_error

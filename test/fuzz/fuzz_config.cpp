@@ -1,4 +1,4 @@
-// libFuzzer target for the INI configuration parser (issue 7): the input is
+// libFuzzer target for the INI configuration parser: the input is
 // written to a temporary INI file and read with rli::config_from_file, then
 // turned into CMAC parameters and an agent context (tilings, skewing
 // exponents, candidate actions: the parsing done before a run starts).
