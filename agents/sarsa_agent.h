@@ -14,7 +14,9 @@
 //    (doc/DECISIONS.md, "terminal backup"). A trial cut at the step limit is
 //    not terminal: the last update bootstraps from Q(x', u') as usual.
 // The hot path (one-step search and update) makes no virtual call and no
-// allocation; the virtual Agent interface is crossed once per step.
+// allocation; the virtual Agent interface is crossed once per step, where the
+// 1996 protocol hands the simulation a new Action: one small allocation per
+// step, outside the search.
 
 #include <cmath>
 #include <concepts>

@@ -13,6 +13,8 @@
 // The paper names no penalty for failing here; failure_penalty adds one
 // (2000 by default, the configs' reading; paper_text() has none).
 
+#include <numbers>
+
 #include "rlinterface/environment_description.h"
 #include "rlinterface/real_vector.h"
 #include "rlinterface/variable_range.h"
@@ -22,14 +24,14 @@ namespace rli {
 struct PendulumParameters {
   double dt = 0.05;              // integration step, s (section 5.2)
   int substeps = 4;              // integration steps per decision step
-  double theta0 = -3.14159265358979323846;  // start hanging down
+  double theta0 = -std::numbers::pi;  // start hanging down
   double omega0 = 0.0;
   double alpha_min = -3.0;       // action (angular acceleration) bounds
   double alpha_max = 3.0;
   double mass = 1.0 / 3.0;       // m
   double length = 1.5;           // l
   double gravity = 9.8;          // g
-  double omega_bound = 2.0 * 3.14159265358979323846;  // fails beyond this
+  double omega_bound = 2.0 * std::numbers::pi;  // fails beyond this
   bool signed_bound = false;     // true: fail only when w > w_bound (the paper's literal text)
   double failure_penalty = 2000.0;  // extra cost on failing: the configs' reading (doc/DECISIONS.md);
                                     // the paper's text names none (paper_text())

@@ -1,5 +1,7 @@
 #include "experiments/lib/cli.h"
 
+#include <boost/program_options.hpp>
+
 #include <cmath>
 #include <exception>
 #include <sstream>

@@ -2,10 +2,16 @@
 // Command-line plumbing shared by every experiment main: one-line errors,
 // exit status 2 for usage errors and 1 for runtime failures, --help.
 
-#include <boost/program_options.hpp>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+// Declared here, defined by <boost/program_options.hpp> where it is used.
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
 
 namespace rli::cli {
 

@@ -6,7 +6,6 @@
 // Only experiments/ touches program_options; the agents and environments get
 // plain parameter structs.
 
-#include <boost/program_options.hpp>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -18,6 +17,12 @@
 #include "agents/skewing.h"
 #include "agents/state_action_space.h"
 #include "experiments/lib/registry.h"
+
+// Declared here, defined by <boost/program_options.hpp> where it is used.
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
 
 namespace rli {
 

@@ -1,5 +1,7 @@
 #include "experiments/lib/memory_agents.h"
 
+#include <boost/program_options.hpp>
+
 #include "experiments/lib/cli.h"
 
 #include <cmath>

@@ -8,11 +8,16 @@
 // converted by notifiers during po::notify; a bad value throws
 // std::invalid_argument naming the option and the accepted values.
 
-#include <boost/program_options.hpp>
 #include <cstddef>
 
 #include "agents/case_based.h"
 #include "agents/instance_based.h"
+
+// Declared here, defined by <boost/program_options.hpp> where it is used.
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
 
 namespace rli {
 
