@@ -33,8 +33,13 @@ target_link_libraries(bench_memory_search PRIVATE rli::agents rli::environments 
 
 # The package as a user sees it: installed and found with find_package, and
 # as an add_subdirectory subproject (test/package/).
+# A sanitized build installs sanitized libraries: the user's programs then link the runtime too.
+set(rli_user_link_flags "")
+if(RLI_SANITIZE)
+  set(rli_user_link_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME package_install COMMAND bash ${T}/package/check_install.sh ${PROJECT_BINARY_DIR}
-  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package_install ${CMAKE_CXX_COMPILER})
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package_install ${CMAKE_CXX_COMPILER} "${rli_user_link_flags}")
 add_test(NAME package_subproject COMMAND bash ${T}/package/check_subproject.sh ${PROJECT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/package_subproject ${CMAKE_CXX_COMPILER})
 set_tests_properties(package_install package_subproject PROPERTIES LABELS package TIMEOUT 900)
