@@ -17,7 +17,7 @@
 namespace {
 
 constexpr int kTrials = 100;
-constexpr int kTimeOut = 1000;  // steps after which a trial is cut
+constexpr int kTimeOut = 500;  // steps after which a trial is cut (the first trial takes longer)
 constexpr int kSeeds = 4;
 
 rli::SarsaParameters sarsa() {
@@ -64,8 +64,8 @@ int main() {
   for (int t = kTrials - 10; t < kTrials; ++t) last10 += steps[static_cast<std::size_t>(t)] / 10.0;
   for (int t : {1, 10, 25, 50, 100}) std::printf("trial %3d: %7.1f steps (mean of %d seeds)\n", t, steps[t - 1], kSeeds);
   std::printf("last 10 trials: %.1f steps\n", last10);
-  if (steps[0] < kTimeOut * 0.5) {
-    std::fprintf(stderr, "mountain_car_example: the first trial should run near the time-out\n");
+  if (steps[0] != kTimeOut) {
+    std::fprintf(stderr, "mountain_car_example: the first trial should run to the time-out\n");
     return 1;
   }
   if (!(last10 < 200.0)) {
