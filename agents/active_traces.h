@@ -1,31 +1,38 @@
 #pragma once
-// Eligibility traces kept as a compact list of the non-zero entries (the
-// efficient implementation the paper points at, section 3.3.2), instead of
-// one trace per weight swept every step. A dense slot table finds a
-// feature's entry in O(1); entries that decay below the cut-off are removed
-// by swap-and-pop. Nothing allocates once the capacity has grown to the
-// working-set size.
+/// \file
+/// Eligibility traces kept as a compact list of the non-zero entries (the
+/// efficient implementation the paper points at, section 3.3.2), instead of
+/// one trace per weight swept every step. A dense slot table finds a
+/// feature's entry in O(1); entries that decay below the cut-off are removed
+/// by swap-and-pop. Nothing allocates once the capacity has grown to the
+/// working-set size.
 
 #include <cstdint>
 #include <vector>
 
 namespace rli {
 
+/// Replacing eligibility traces over numbered features (weights or cases), kept
+/// as the list of the non-zero ones so that decay and update cost the number of
+/// active traces, not the number of features (see active_traces.h).
 class ActiveTraces {
  public:
+  /// Slot-table mark of a feature without a trace.
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
-  // Number of features that can carry a trace (may grow, e.g. as cases are added).
+  /// Number of features that can carry a trace (may grow, e.g. as cases are added).
   void resize(std::size_t num_features) { slot_.resize(num_features, kNone); }
+  /// Number of features that can carry a trace.
   std::size_t num_features() const { return slot_.size(); }
 
+  /// Every trace to zero (the start of a trial).
   void clear() {
     for (std::uint32_t f : features_) slot_[f] = kNone;
     features_.clear();
     values_.clear();
   }
 
-  // e <- factor * e for every trace; traces below `cutoff` become zero.
+  /// e <- factor * e for every trace; traces below `cutoff` become zero.
   void decay(double factor, double cutoff) {
     std::size_t i = 0;
     while (i < features_.size()) {
@@ -38,7 +45,7 @@ class ActiveTraces {
     }
   }
 
-  // Replacing trace (eqs. 12, 16, 22, 23): e_f <- value.
+  /// Replacing trace (eqs. 12, 16, 22, 23): e_f <- value.
   void replace(std::uint32_t feature, double value) {
     std::uint32_t& s = slot_[feature];
     if (s == kNone) {
@@ -50,16 +57,20 @@ class ActiveTraces {
     }
   }
 
+  /// e_f, 0 for a feature without a trace.
   double get(std::uint32_t feature) const {
     const std::uint32_t s = slot_[feature];
     return s == kNone ? 0.0 : values_[s];
   }
 
+  /// Number of non-zero traces.
   std::size_t size() const { return features_.size(); }
+  /// The features with a trace, in no particular order.
   const std::vector<std::uint32_t>& features() const { return features_; }
+  /// Their traces, in the order of features().
   const std::vector<double>& values() const { return values_; }
 
-  // w[f] += step * e_f for every active trace (eqs. 11, 15, 20, 21).
+  /// w[f] += step * e_f for every active trace (eqs. 11, 15, 20, 21).
   void add_to(std::vector<double>& w, double step) const {
     const std::size_t n = features_.size();
     for (std::size_t i = 0; i < n; ++i) w[features_[i]] += step * values_[i];

@@ -1,21 +1,22 @@
 #pragma once
-// What the SARSA agent requires of a function approximator over the joint
-// state-action space (CMAC, instance-based, case-based). Points are given
-// in skewed coordinates: state variables first, then the action.
-//
-//   value(point)                       Q at one state-action point
-//   evaluate_candidates(state, q)      Q at every candidate action of the
-//                                      one-step search (the candidates are
-//                                      fixed at construction)
-//   begin_trial()                      clear the eligibility traces
-//   visit(point, decay, cutoff)        e <- decay * e (entries below cutoff
-//                                      dropped), then replacing traces at
-//                                      the visited point; a memory-based
-//                                      approximator may add a case here
-//   update(step)                       parameters += step * e (step = alpha delta)
-//   num_cases()                        memory size (0 for a CMAC)
-// and optionally (SavableApproximator, for --save-agent / --load-agent)
-//   save(ostream), load(istream)       the learned parameters, exactly
+/// \file
+/// What the SARSA agent requires of a function approximator over the joint
+/// state-action space (CMAC, instance-based, case-based). Points are given
+/// in skewed coordinates: state variables first, then the action.
+///
+///   value(point)                       Q at one state-action point
+///   evaluate_candidates(state, q)      Q at every candidate action of the
+///                                      one-step search (the candidates are
+///                                      fixed at construction)
+///   begin_trial()                      clear the eligibility traces
+///   visit(point, decay, cutoff)        e <- decay * e (entries below cutoff
+///                                      dropped), then replacing traces at
+///                                      the visited point; a memory-based
+///                                      approximator may add a case here
+///   update(step)                       parameters += step * e (step = alpha delta)
+///   num_cases()                        memory size (0 for a CMAC)
+/// and optionally (SavableApproximator, for --save-agent / --load-agent)
+///   save(ostream), load(istream)       the learned parameters, exactly
 
 #include <concepts>
 #include <cstddef>
@@ -25,6 +26,10 @@
 namespace rli {
 
 template <class A>
+/// What SarsaAgent requires of a function approximator over the joint
+/// state-action space: value, evaluate_candidates, begin_trial, visit, update,
+/// num_candidates and num_cases (see approximator.h). Cmac, InstanceBased,
+/// CaseBased and NaiveCmac model it.
 concept StateActionApproximator = requires(A& a, const A& ca, const double* p, double* q, double d) {
   { ca.value(p) } -> std::convertible_to<double>;
   ca.evaluate_candidates(p, q);
@@ -35,10 +40,10 @@ concept StateActionApproximator = requires(A& a, const A& ca, const double* p, d
   { ca.num_cases() } -> std::convertible_to<std::size_t>;
 };
 
-// Optionally (the CMAC): a visit of a candidate of the last one-step search
-// that reuses the search's tiles, and Q at the last visited point from the
-// tiles the visit stored. Both give exactly what visit(point) and
-// value(point) give; they only save recomputing the tiles.
+/// Optionally (the CMAC): a visit of a candidate of the last one-step search
+/// that reuses the search's tiles, and Q at the last visited point from the
+/// tiles the visit stored. Both give exactly what visit(point) and
+/// value(point) give; they only save recomputing the tiles.
 template <class A>
 concept ReusesSearch = requires(A& a, const A& ca, std::size_t c, double d) {
   a.visit_candidate(c, d, d);
@@ -46,6 +51,8 @@ concept ReusesSearch = requires(A& a, const A& ca, std::size_t c, double d) {
 };
 
 template <class A>
+/// A StateActionApproximator that also saves and loads its learned parameters
+/// exactly (agents/learned_state.h), for --save-agent / --load-agent.
 concept SavableApproximator = StateActionApproximator<A> && requires(A& a, const A& ca, std::ostream& os,
                                                                       std::istream& is) {
   ca.save(os);

@@ -1,8 +1,9 @@
 #pragma once
-// Writing and reading an approximator's learned parameters (weights or
-// cases) as text, exactly: doubles in hexadecimal floating point, so a
-// saved agent reloads bit for bit. Each block starts with a tag and its
-// sizes; a short or malformed block throws std::runtime_error.
+/// \file
+/// Writing and reading an approximator's learned parameters (weights or
+/// cases) as text, exactly: doubles in hexadecimal floating point, so a
+/// saved agent reloads bit for bit. Each block starts with a tag and its
+/// sizes; a short or malformed block throws std::runtime_error.
 
 #include <cstddef>
 #include <istream>
@@ -11,8 +12,11 @@
 #include <string>
 #include <vector>
 
+/// The text format of saved agents (learned_state.h): blocks of a tag, sizes
+/// and values in hexadecimal floating point.
 namespace rli::learned_state {
 
+/// Writes v in hexadecimal floating point, 8 values per line.
 inline void write_values(std::ostream& out, const std::vector<double>& v) {
   const auto flags = out.flags();
   out << std::hexfloat;
@@ -20,6 +24,8 @@ inline void write_values(std::ostream& out, const std::vector<double>& v) {
   out.flags(flags);
 }
 
+/// Reads n values as write_values wrote them; throws std::runtime_error naming
+/// `what` when the input ends early or a value is malformed.
 inline std::vector<double> read_values(std::istream& in, std::size_t n, const std::string& what) {
   std::vector<double> v(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -38,7 +44,7 @@ inline std::vector<double> read_values(std::istream& in, std::size_t n, const st
   return v;
 }
 
-// "tag n1 n2 ..." : checks the tag and reads the sizes.
+/// "tag n1 n2 ..." : checks the tag and reads the sizes.
 inline std::vector<std::size_t> read_header(std::istream& in, const std::string& tag, std::size_t sizes) {
   std::string t;
   if (!(in >> t) || t != tag)

@@ -1,9 +1,10 @@
 #pragma once
-// Pieces shared by the instance-based and case-based approximators
-// (section 3.3.3): the readings of the paper's kernel and thresholds, the
-// search coordinates (raw or range-normalised, periodic variables wrapped
-// or not) and the enumerations behind their parameters. Each reading is a
-// recorded decision in doc/MEMORY_BASED.md.
+/// \file
+/// Pieces shared by the instance-based and case-based approximators
+/// (section 3.3.3): the readings of the paper's kernel and thresholds, the
+/// search coordinates (raw or range-normalised, periodic variables wrapped
+/// or not) and the enumerations behind their parameters. Each reading is a
+/// recorded decision in doc/MEMORY_BASED.md.
 
 #include <algorithm>
 #include <cmath>
@@ -18,47 +19,55 @@
 
 namespace rli {
 
-// The Gaussian kernel: exp(-d^2 / tau^2) as in the text and Tables 3, 5
-// (default), or exp(-d^2 / tau) as printed in Table 2.
+/// The Gaussian kernel: exp(-d^2 / tau^2) as in the text and Tables 3, 5,
+/// or exp(-d^2 / tau) as printed in Table 2.
 enum class KernelForm { exp_d2_tau2, exp_d2_tau };
-// Whether tau_d and tau_k are compared with the distance d (default) or
-// with d^2 ("squared": d^2 <= tau_k, d^2 > tau_d).
+/// Whether tau_d and tau_k are compared with the distance d (the text) or
+/// with d^2 ("squared": d^2 <= tau_k, d^2 > tau_d).
 enum class ThresholdMode { distance, squared };
-// Distances on the (skewed) variables as they are, or each divided by its
-// range's half-width (hi - lo) / 2.
+/// Distances on the (skewed) variables as they are, or each divided by its
+/// range's half-width (hi - lo) / 2.
 enum class DistanceScaling { raw, range };
-// The value a new case starts with: 0, or the current estimate at its position.
+/// The value a new case starts with: 0, or the current estimate at its position.
 enum class NewCaseValue { zero, estimate };
-// A case created at visit() is added before the visit's traces are set (it
-// is one of the neighbours whose traces eqs. 16/22/23 replace) or after
-// (it starts with no trace).
+/// A case created at visit() is added before the visit's traces are set (it
+/// is one of the neighbours whose traces eqs. 16/22/23 replace) or after
+/// (it starts with no trace).
 enum class CaseAddition { before, after };
-// How neighbours are found: a uniform grid over the state variables
-// (default) or a scan of the whole memory (the reference). Either way the
-// neighbours are summed in the order of their indices, so the results do
-// not depend on the search.
+/// How neighbours are found: a uniform grid over the state variables
+/// (default) or a scan of the whole memory (the reference). Either way the
+/// neighbours are summed in the order of their indices, so the results do
+/// not depend on the search.
 enum class NeighbourSearch { grid, brute };
 
+/// The enumerator's name, as the experiments' options and reports write it.
 inline std::string to_string(KernelForm k) { return k == KernelForm::exp_d2_tau2 ? "exp_d2_tau2" : "exp_d2_tau"; }
 
+/// The enumerator's name, as the experiments' options and reports write it.
 inline std::string to_string(ThresholdMode t) { return t == ThresholdMode::distance ? "distance" : "squared"; }
 
+/// The enumerator's name, as the experiments' options and reports write it.
 inline std::string to_string(DistanceScaling d) { return d == DistanceScaling::raw ? "raw" : "range"; }
 
+/// The enumerator's name, as the experiments' options and reports write it.
 inline std::string to_string(NewCaseValue v) { return v == NewCaseValue::zero ? "zero" : "estimate"; }
 
+/// The enumerator's name, as the experiments' options and reports write it.
 inline std::string to_string(CaseAddition a) { return a == CaseAddition::before ? "before" : "after"; }
 
+/// The enumerator's name, as the experiments' options and reports write it.
 inline std::string to_string(NeighbourSearch n) { return n == NeighbourSearch::grid ? "grid" : "brute"; }
 
-// A case found near a query: its index and squared distance.
+/// A case found near a query: its index and squared distance.
 struct Neighbour {
+  /// The case's index in the memory.
   std::uint32_t id;
+  /// Its squared distance to the query, in search coordinates.
   double d2;
 };
 
-// Puts neighbours in index order (the grid yields them cell by cell), so
-// that every sum over them is taken in the same order whatever the search.
+/// Puts neighbours in index order (the grid yields them cell by cell), so
+/// that every sum over them is taken in the same order whatever the search.
 inline void sort_by_index(std::vector<Neighbour>& n) {
   if (n.size() > 16) {
     std::sort(n.begin(), n.end(), [](const Neighbour& a, const Neighbour& b) { return a.id < b.id; });
@@ -75,23 +84,29 @@ inline void sort_by_index(std::vector<Neighbour>& n) {
   }
 }
 
-// exp(-d^2 * c) with c = 1/tau^2 or 1/tau (the kernel form), and the
-// squared radius a threshold tau means under the threshold mode.
+/// exp(-d^2 * c) with c = 1/tau^2 or 1/tau (the kernel form), and the
+/// squared radius a threshold tau means under the threshold mode.
 struct GaussianKernel {
+  /// c in exp(-d^2 c): 1/tau^2 or 1/tau.
   double coefficient = 1.0;
   GaussianKernel() = default;
+  /// The kernel of width tau > 0 in the given form.
   GaussianKernel(KernelForm form, double tau) : coefficient(form == KernelForm::exp_d2_tau2 ? 1.0 / (tau * tau) : 1.0 / tau) {}
+  /// K at squared distance d2.
   double operator()(double d2) const { return std::exp(-d2 * coefficient); }
 };
 
+/// The squared distance a threshold tau stands for: tau^2 when compared with d, tau itself when compared with d^2.
 inline double squared_radius(ThresholdMode mode, double tau) { return mode == ThresholdMode::distance ? tau * tau : tau; }
 
-// The coordinates distances are measured in: x_k * scale_k, periodic
-// variables (when wrapped) mapped into [lo_k, lo_k + period_k) and their
-// differences taken by the minimum image.
+/// The coordinates distances are measured in: x_k * scale_k, periodic
+/// variables (when wrapped) mapped into [lo_k, lo_k + period_k) and their
+/// differences taken by the minimum image.
 class SearchCoordinates {
  public:
   SearchCoordinates() = default;
+  /// The coordinates of the first `count` variables of `ranges`; throws
+  /// std::invalid_argument on an empty range.
   SearchCoordinates(const std::vector<VariableRange>& ranges, std::size_t count, DistanceScaling scaling,
                     bool wrap_periodic) {
     for (std::size_t k = 0; k < count; ++k) {
@@ -107,12 +122,16 @@ class SearchCoordinates {
     }
   }
 
+  /// Number of coordinates.
   std::size_t size() const { return scale_.size(); }
+  /// Coordinate k wraps (a periodic variable with wrapping on).
   bool periodic(std::size_t k) const { return periodic_[k] != 0; }
+  /// Lower end of coordinate k's range, in search coordinates.
   double lo(std::size_t k) const { return lo_[k]; }
+  /// Width of coordinate k's range (its period when periodic), in search coordinates.
   double period(std::size_t k) const { return period_[k]; }
 
-  // The grid axes of the first `count` coordinates.
+  /// The grid axes of the first `count` coordinates.
   std::vector<GridAxis> grid_axes(std::size_t count) const {
     std::vector<GridAxis> axes(count);
     for (std::size_t k = 0; k < count; ++k)
@@ -120,7 +139,7 @@ class SearchCoordinates {
     return axes;
   }
 
-  // out[k] = the search coordinate of in[k], k < size().
+  /// out[k] = the search coordinate of in[k], k < size().
   void map(const double* in, double* out) const {
     for (std::size_t k = 0; k < scale_.size(); ++k) {
       double z = in[k] * scale_[k];
@@ -133,7 +152,7 @@ class SearchCoordinates {
     }
   }
 
-  // The difference a - b along coordinate k (minimum image if periodic).
+  /// The difference a - b along coordinate k (minimum image if periodic).
   double difference(std::size_t k, double a, double b) const {
     double d = a - b;
     if (any_periodic_ && periodic_[k] != 0) {

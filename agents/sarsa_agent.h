@@ -1,22 +1,23 @@
 #pragma once
-// SARSA(lambda) with a one-step search over candidate actions (Figures 1, 2,
-// 6, 7), generic over the function approximator. Implements:
-//  - the one-step search: Q at every candidate action, greedy, ties broken
-//    uniformly at random; with probability epsilon an action drawn uniformly
-//    from [a_min, a_max] instead (the epsilon-greedy policy, section 3.2);
-//  - the TD(lambda) update of eqs. 6-7 with the traces the approximator
-//    keeps (replacing traces, eqs. 12, 16, 22-23), in Figure 7's order:
-//    accumulate the gradient at (x, u), act, choose u', learn with
-//    delta = r + gamma Q(x', u') - Q(x, u), both evaluated with the current
-//    weights;
-//  - the skewing function applied to every state-action point (Figure 7);
-//  - on TERMINAL_STATE (a failure) the target is r alone: zero future value
-//    (doc/DECISIONS.md, "terminal backup"). A trial cut at the step limit is
-//    not terminal: the last update bootstraps from Q(x', u') as usual.
-// The hot path (one-step search and update) makes no virtual call and no
-// allocation; the virtual Agent interface is crossed once per step, where the
-// 1996 protocol hands the simulation a new Action: one small allocation per
-// step, outside the search.
+/// \file
+/// SARSA(lambda) with a one-step search over candidate actions (Figures 1, 2,
+/// 6, 7), generic over the function approximator. Implements:
+///  - the one-step search: Q at every candidate action, greedy, ties broken
+///    uniformly at random; with probability epsilon an action drawn uniformly
+///    from [a_min, a_max] instead (the epsilon-greedy policy, section 3.2);
+///  - the TD(lambda) update of eqs. 6-7 with the traces the approximator
+///    keeps (replacing traces, eqs. 12, 16, 22-23), in Figure 7's order:
+///    accumulate the gradient at (x, u), act, choose u', learn with
+///    delta = r + gamma Q(x', u') - Q(x, u), both evaluated with the current
+///    weights;
+///  - the skewing function applied to every state-action point (Figure 7);
+///  - on TERMINAL_STATE (a failure) the target is r alone: zero future value
+///    (doc/DECISIONS.md, "terminal backup"). A trial cut at the step limit is
+///    not terminal: the last update bootstraps from Q(x', u') as usual.
+/// The hot path (one-step search and update) makes no virtual call and no
+/// allocation; the virtual Agent interface is crossed once per step, where the
+/// 1996 protocol hands the simulation a new Action: one small allocation per
+/// step, outside the search.
 
 #include <cmath>
 #include <concepts>
@@ -36,39 +37,51 @@
 
 namespace rli {
 
+/// The learning parameters of SARSA(lambda) (section 3.2, Tables 1-5).
 struct SarsaParameters {
-  double alpha = 0.1;    // learning rate (Tables 1-5)
-  double gamma = 0.99;   // discount factor
-  double lambda = 0.7;   // trace decay
-  double epsilon = 0.0;  // exploration probability (the paper uses 0)
-  double trace_cutoff = 1e-4;  // traces below this are dropped (doc/DECISIONS.md)
-  bool learning = true;        // false: act greedily (epsilon-greedy) without updating anything
+  double alpha = 0.1;    ///< learning rate (Tables 1-5)
+  double gamma = 0.99;   ///< discount factor
+  double lambda = 0.7;   ///< trace decay
+  double epsilon = 0.0;  ///< exploration probability (the paper uses 0)
+  double trace_cutoff = 1e-4;  ///< traces below this are dropped (doc/DECISIONS.md)
+  bool learning = true;        ///< false: act greedily (epsilon-greedy) without updating anything
+  /// Throws std::invalid_argument naming the parameter: alpha > 0, gamma,
+  /// lambda and epsilon in [0, 1], trace_cutoff in [0, 1).
   void validate() const;
 };
 
-// Thrown when a Q estimate or a TD error stops being finite.
+/// Thrown when a Q estimate or a TD error stops being finite.
 class DivergenceError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 template <StateActionApproximator Approximator>
+/// SARSA(lambda) with the one-step search over candidate actions (Figures 1,
+/// 2, 6, 7), over any StateActionApproximator (see sarsa_agent.h).
+///
+/// The sensations are RealSensations of space.state_size() values, the
+/// actions RealActions of one value; states and actions are skewed before the
+/// approximator sees them. Throws DivergenceError when a Q estimate or a TD
+/// error stops being finite.
 class SarsaAgent final : public LearningAgent {
  public:
-  // The agent over `space` with an approximator built from its parameters
-  // in the space's skewed coordinates, so that the approximator, the
-  // candidates and the skewing cannot disagree:
-  //   SarsaAgent<Cmac> agent(sarsa, StateActionSpace(env.description()), CmacParameters{}, Random(seed));
+  /// The agent over `space` with an approximator built from its parameters
+  /// in the space's skewed coordinates, so that the approximator, the
+  /// candidates and the skewing cannot disagree:
+  /// \code
+  /// SarsaAgent<Cmac> agent(sarsa, StateActionSpace(env.description()), CmacParameters{}, Random(seed));
+  /// \endcode
   template <class ApproximatorParameters>
     requires std::constructible_from<Approximator, const ApproximatorParameters&, const StateActionSpace&>
   SarsaAgent(SarsaParameters parameters, const StateActionSpace& space,
              const ApproximatorParameters& approximator_parameters, Random random)
       : SarsaAgent(parameters, space, Approximator(approximator_parameters, space), random) {}
 
-  // The agent with an approximator the caller built over
-  // space.skewed_ranges() and space.skewed_candidates() (in that order).
-  // Its number of candidates, and its point size when it reports one, are
-  // checked against the space; the rest is the caller's promise.
+  /// The agent with an approximator the caller built over
+  /// space.skewed_ranges() and space.skewed_candidates() (in that order).
+  /// Its number of candidates, and its point size when it reports one, are
+  /// checked against the space; the rest is the caller's promise.
   SarsaAgent(SarsaParameters parameters, const StateActionSpace& space, Approximator approximator, Random random)
       : parameters_(parameters),
         approximator_(std::move(approximator)),
@@ -95,6 +108,8 @@ class SarsaAgent final : public LearningAgent {
     }
   }
 
+  /// Clears the traces and returns the one-step search's action for the first
+  /// state (its traces set when learning).
   std::unique_ptr<Action> start_trial(const Sensation& s) override {
     approximator_.begin_trial();
     const double u = choose(real_state(s, state_size_), point_);
@@ -102,6 +117,9 @@ class SarsaAgent final : public LearningAgent {
     return make_action(u);
   }
 
+  /// The TD(lambda) update of the last pair with delta = r + gamma Q(x', u') -
+  /// Q(x, u) (eqs. 6-7), and the next action. On TERMINAL_STATE the target is r
+  /// alone and the result is null; with learning off, only the action.
   std::unique_ptr<Action> step(const Sensation* next_s, double reward) override {
     if (!parameters_.learning) {  // evaluation: the greedy policy, nothing updated
       if (next_s == TERMINAL_STATE) return nullptr;
@@ -119,8 +137,11 @@ class SarsaAgent final : public LearningAgent {
     return make_action(u);
   }
 
+  /// The function approximator.
   Approximator& approximator() { return approximator_; }
+  /// The function approximator.
   const Approximator& approximator() const { return approximator_; }
+  /// The learning parameters.
   const SarsaParameters& parameters() const { return parameters_; }
 
   // LearningAgent: the memory and the learned parameters (weights or cases).
@@ -144,9 +165,9 @@ class SarsaAgent final : public LearningAgent {
   }
 
  private:
-  // The epsilon-greedy one-step search at state x. Writes the skewed point
-  // of the chosen action into `point`, its Q into chosen_q_, and returns the
-  // unskewed action.
+  /// The epsilon-greedy one-step search at state x. Writes the skewed point
+  /// of the chosen action into `point`, its Q into chosen_q_, and returns the
+  /// unskewed action.
   double choose(const RealVector& x, std::vector<double>& point) {
     skewing_.apply(x.span(), std::span<double>(point.data(), state_size_));
     if (parameters_.epsilon > 0.0 && random_.uniform() < parameters_.epsilon) {
@@ -175,7 +196,7 @@ class SarsaAgent final : public LearningAgent {
     return candidates_[pick];
   }
 
-  // Replacing traces at point_, the pair just chosen.
+  /// Replacing traces at point_, the pair just chosen.
   void visit() {
     if constexpr (ReusesSearch<Approximator>) {
       if (chosen_candidate_ != kExploratory) {
@@ -186,7 +207,7 @@ class SarsaAgent final : public LearningAgent {
     approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
   }
 
-  // Q at point_ (the last visited pair) with the current weights.
+  /// Q at point_ (the last visited pair) with the current weights.
   double visited_value() const {
     if constexpr (ReusesSearch<Approximator>) {
       return approximator_.visited_value();
@@ -225,7 +246,7 @@ class SarsaAgent final : public LearningAgent {
   double gamma_lambda_;
   double chosen_q_ = 0.0;
   static constexpr std::size_t kExploratory = static_cast<std::size_t>(-1);
-  std::size_t chosen_candidate_ = kExploratory;  // index of the chosen action, or kExploratory
+  std::size_t chosen_candidate_ = kExploratory;  ///< index of the chosen action, or kExploratory
 };
 
 }  // namespace rli
