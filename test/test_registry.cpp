@@ -101,6 +101,10 @@ BOOST_AUTO_TEST_CASE(the_papers_components_are_registered) {
   BOOST_CHECK_THROW(rli::environment_type("mountain_car"), std::invalid_argument);
   BOOST_CHECK_THROW(rli::register_environment(rli::EnvironmentType{"bad name", "", {}, {}, {}}),
                     std::invalid_argument);
+  // An environment named like an approximator's option section would share its options.
+  BOOST_CHECK_THROW((rli::register_environment<Drift, DriftParameters>("case", "clash", {})), std::invalid_argument);
+  BOOST_CHECK_THROW((rli::register_environment<Drift, DriftParameters>("sarsa", "clash", {})), std::invalid_argument);
+  BOOST_TEST(!rli::has_environment("case"));
 }
 
 BOOST_AUTO_TEST_CASE(an_unknown_environment_is_an_error_naming_the_accepted_ones) {

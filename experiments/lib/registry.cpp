@@ -57,8 +57,29 @@ std::string names_of(const std::vector<T>& list) {
 
 }  // namespace
 
+namespace {
+
+// An environment's name and an approximator's section are both option
+// prefixes: they must not meet each other or the general sections.
+void check_prefix_free(const std::string& prefix, const std::string& owner, bool environment) {
+  const Registry& r = registry();
+  bool taken = prefix == "sarsa";
+  if (environment) {
+    for (const auto& a : r.approximators) taken = taken || a.section == prefix;
+  } else {
+    for (const auto& e : r.environments) taken = taken || e.name == prefix;
+    for (const auto& a : r.approximators) taken = taken || (a.section == prefix && a.name != owner);
+  }
+  if (taken)
+    throw std::invalid_argument("option prefix '" + prefix + "' of " + owner +
+                                " is taken (by sarsa or another registration); accepted: an unused name");
+}
+
+}  // namespace
+
 void register_environment(EnvironmentType type) {
   check_name(type.name, "environment");
+  check_prefix_free(type.name, "environment " + type.name, true);
   if (!type.defaults || !type.make)
     throw std::invalid_argument("environment '" + type.name + "': a registration needs defaults and make");
   add_or_replace(registry().environments, std::move(type));
@@ -67,6 +88,7 @@ void register_environment(EnvironmentType type) {
 void register_approximator(ApproximatorType type) {
   check_name(type.name, "approximator");
   check_name(type.section, "approximator option section");
+  check_prefix_free(type.section, type.name, false);
   if (!type.defaults || !type.make_agent)
     throw std::invalid_argument("approximator '" + type.name + "': a registration needs defaults and make_agent");
   add_or_replace(registry().approximators, std::move(type));
