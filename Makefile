@@ -5,6 +5,7 @@
 #   make bench      the benchmark suite
 #   make check-sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
 #   make install PREFIX=P   install the libraries, headers and the rli CMake package into P
+#   make doc        the API documentation (Doxygen) into build-doc/html/; fails on any doxygen warning
 #   make clean      remove the build folders
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
@@ -12,7 +13,7 @@ RESULTS ?= results
 CMAKE_FLAGS ?=
 PREFIX ?= /usr/local
 
-.PHONY: all deps configure check run bench check-sanitize install clean
+.PHONY: all deps configure check run bench check-sanitize install doc clean
 
 all: configure
 	cmake --build $(BUILD) -j$(JOBS)
@@ -39,6 +40,10 @@ check-sanitize: deps
 
 install: all
 	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# Needs only doxygen (installed by .ci/install-deps.sh), not a build.
+doc:
+	@sh test/check_docs.sh build-doc
 
 clean:
 	rm -rf $(BUILD) build-sanitize

@@ -4,6 +4,7 @@
 /// state-action space (CMAC, instance-based, case-based). Points are given
 /// in skewed coordinates: state variables first, then the action.
 ///
+/// \code{.unparsed}
 ///   value(point)                       Q at one state-action point
 ///   evaluate_candidates(state, q)      Q at every candidate action of the
 ///                                      one-step search (the candidates are
@@ -17,6 +18,7 @@
 ///   num_cases()                        memory size (0 for a CMAC)
 /// and optionally (SavableApproximator, for --save-agent / --load-agent)
 ///   save(ostream), load(istream)       the learned parameters, exactly
+/// \endcode
 
 #include <concepts>
 #include <cstddef>

@@ -3,6 +3,7 @@
 /// The case-based function approximator of section 3.3.3. Cases live in the
 /// state space; each holds a state value and N actions with their own values:
 /// C_i = (x_i, Q_i, e_i, {u_ij, Q_ij, e_ij}, j = 1..N). For a query (x, u):
+/// \code{.unparsed}
 ///   NN_q    = { C_i : d^x_i <= tau_k^x }                               (eq. 17)
 ///   Q_i(u)  = (1 - rho) Q_i + rho sum_j K^u(d^u_ij)/sum_l K^u(d^u_il) Q_ij (eq. 18)
 ///   Q(x, u) = sum_{i in NN_q} K^x(d^x_i)/sum_l K^x(d^x_l) Q_i(u)        (eq. 19)
@@ -11,6 +12,7 @@
 ///   e_ij  = rho K^u_ij / sum_l K^u_il        on NN(x, u), else lambda gamma e_ij (eq. 23)
 ///          (`gradient`: e_ij = K^x_i / sum K^x * rho K^u_ij / sum K^u, the
 ///          derivative of eqs. 18-19; doc/MEMORY_BASED.md, "action trace")
+/// \endcode
 /// d^x = sqrt(dx^T M^T M dx) (Table 3: M = [[1, 1], [-1.75, 1.75]]),
 /// d^u = |u_ij - u|, K(d) = exp(-d^2 / tau^2) (or exp(-d^2 / tau)).
 /// Q with no neighbour is 0.
@@ -45,7 +47,7 @@
 
 namespace rli {
 
-/// Eq. 23 as printed (no state-kernel factor) or the gradient of eqs. 18-19.
+/// Eq.\ 23 as printed (no state-kernel factor) or the gradient of eqs. 18-19.
 enum class ActionTrace { printed, gradient };
 /// The enumerator's name, as the experiments' options and reports write it.
 std::string to_string(ActionTrace a);
@@ -64,7 +66,7 @@ struct CaseBasedParameters {
   double tau_d = 0.075;   ///< density threshold on d^x (Table 3; the pendulum: 0.05 text, 0.06 Table 5)
   double tau_kx = 0.085;  ///< state smoothing parameter (Table 3; the pendulum: 0.05)
   double tau_ku = 0.2;    ///< action smoothing parameter (Tables 3, 5)
-  double rho = 0.6;       ///< blend between state and action values, eq. 18 (Tables 3, 5)
+  double rho = 0.6;       ///< blend between state and action values, eq.\ 18 (Tables 3, 5)
   int actions = 6;        ///< actions per case (Tables 3, 5)
   ActionPlacement action_placement = ActionPlacement::endpoints;  ///< "6 equally spaced in [a_min, a_max]"
   /// Where the case actions are evenly spaced: in skewed or raw coordinates.
@@ -79,7 +81,7 @@ struct CaseBasedParameters {
   NewCaseValue initial_value = NewCaseValue::zero;        ///< 0, or the current estimate (Q_i = A, Q_ij = B_j)
   /// New case among the visit's neighbours (before its traces are set), or not.
   CaseAddition addition = CaseAddition::before;
-  ActionTrace action_trace = ActionTrace::printed;        ///< eq. 23 as printed
+  ActionTrace action_trace = ActionTrace::printed;        ///< eq.\ 23 as printed
   /// Memory bound, in cases.
   std::size_t max_cases = 100000;
   NeighbourSearch search = NeighbourSearch::grid;         ///< grid (over the state) | brute
@@ -93,7 +95,7 @@ struct CaseBasedParameters {
 class StateActionSpace;
 
 /// The case-based approximator: cases over the state space, each with N action
-/// values, Q blended from state and action kernels (section 3.3.3, eqs. 17-23;
+/// values, Q blended from state and action kernels (section 3.3.3, eqs.\ 17-23;
 /// see case_based.h).
 class CaseBased {
  public:

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// CMAC over the joint state-action space (section 3.3.2, eqs. 9-12).
+/// CMAC over the joint state-action space (section 3.3.2, eqs.\ 9-12).
 ///
 /// Tilings are data: groups of tilings, each group listing the variables it
 /// covers, its number of tilings and the intervals per variable (Table 1:
@@ -67,7 +67,7 @@ struct CmacParameters {
 class StateActionSpace;
 
 /// The CMAC approximator over the joint state-action space (section 3.3.2,
-/// eqs. 9-12; see cmac.h for the tilings and the fast one-step search).
+/// eqs.\ 9-12; see cmac.h for the tilings and the fast one-step search).
 class Cmac {
  public:
   /// The parameters type, for generic code (SarsaAgent's constructor).

@@ -5,12 +5,14 @@
 /// variables first, then the action variables).
 ///
 /// A case is C_i = (x_i, u_i, Q_i, e_i). For a query point q:
+/// \code{.unparsed}
 ///   NN_q = { C_i : d_i <= tau_k }                                (eq. 13)
 ///   Q(q) = sum_{i in NN_q} K(d_i) / sum_{j in NN_q} K(d_j) Q_i   (eq. 14)
 ///   K(d) = exp(-d^2 / tau_k^2)   (or exp(-d^2 / tau_k), Table 2)
 ///   Q_i += alpha delta e_i, for every case with a trace           (eq. 15)
 ///   e_i  = K(d_i) / sum_j K(d_j) on NN of the visited point,
 ///          lambda gamma e_i elsewhere (replacing traces)          (eq. 16)
+/// \endcode
 /// d is the Euclidean distance (Table 2), on raw or range-normalised
 /// coordinates, periodic variables optionally wrapped (doc/MEMORY_BASED.md).
 /// Q with no neighbour is 0, like a CMAC's initial weights.
@@ -72,7 +74,7 @@ class StateActionSpace;
 
 /// The instance-based approximator: cases over the joint state-action space,
 /// Q a kernel-weighted average of the neighbours' values (section 3.3.3,
-/// eqs. 13-16; see instance_based.h).
+/// eqs.\ 13-16; see instance_based.h).
 class InstanceBased {
  public:
   /// The parameters type, for generic code (SarsaAgent's constructor).
@@ -104,7 +106,7 @@ class InstanceBased {
   /// Clears the eligibility traces (the start of a trial).
   void begin_trial() { traces_.clear(); }
   /// e <- decay e (below cutoff dropped); a case at `point` if its nearest
-  /// case is farther than tau_d; replacing traces on NN(point) (eq. 16).
+  /// case is farther than tau_d; replacing traces on NN(point) (eq.\ 16).
   void visit(const double* point, double decay, double cutoff);
   /// Q_i += step e_i (eq. 15), step = alpha delta.
   void update(double step) { traces_.add_to(values_, step); }

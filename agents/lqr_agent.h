@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The Linear-Quadratic Regulator of section 5.1.1 as an Agent: the optimal
-/// policy u* = -K (x - x_d) + u_d (eq. 27) for a linear system (A, B) with
+/// policy u* = -K (x - x_d) + u_d (eq.\ 27) for a linear system (A, B) with
 /// quadratic cost (Q, R), clipped to the action bounds. It does not learn.
 
 #include <Eigen/Dense>
@@ -34,7 +34,7 @@ struct LqrParameters {
 };
 
 /// The LQR baseline of section 5.1.1 as an Agent: u* = -K (x - x_d) + u_d
-/// (eq. 27), clipped to the bounds. It learns nothing, so the LearningAgent
+/// (eq.\ 27), clipped to the bounds. It learns nothing, so the LearningAgent
 /// defaults apply.
 class LqrAgent final : public LearningAgent {  // it learns nothing: the defaults
  public:

@@ -31,7 +31,7 @@ enum class DistanceScaling { raw, range };
 /// The value a new case starts with: 0, or the current estimate at its position.
 enum class NewCaseValue { zero, estimate };
 /// A case created at visit() is added before the visit's traces are set (it
-/// is one of the neighbours whose traces eqs. 16/22/23 replace) or after
+/// is one of the neighbours whose traces eqs.\ 16/22/23 replace) or after
 /// (it starts with no trace).
 enum class CaseAddition { before, after };
 /// How neighbours are found: a uniform grid over the state variables
@@ -84,7 +84,7 @@ inline void sort_by_index(std::vector<Neighbour>& n) {
   }
 }
 
-/// exp(-d^2 * c) with c = 1/tau^2 or 1/tau (the kernel form), and the
+/// The kernel exp(-d^2 * c) with c = 1/tau^2 or 1/tau (the kernel form), and the
 /// squared radius a threshold tau means under the threshold mode.
 struct GaussianKernel {
   /// c in exp(-d^2 c): 1/tau^2 or 1/tau.

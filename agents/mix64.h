@@ -7,8 +7,8 @@
 
 namespace rli {
 
-/// MurmurHash3's fmix64: a bijection on 64-bit keys whose every output bit
-/// depends on every input bit.
+/// MurmurHash3's fmix64: a bijection on 64-bit keys that spreads every input
+/// bit over the whole output.
 inline std::uint64_t mix64(std::uint64_t x) {
   x ^= x >> 33;
   x *= 0xFF51AFD7ED558CCDULL;

@@ -12,6 +12,7 @@
 ///    and every entry is decayed every step (e <- factor e, zero below the
 ///    cut-off, exactly as ActiveTraces::decay computes it);
 ///  - the update sweeps every weight.
+///
 /// The results are bit-identical to Cmac's: the update skips zero traces,
 /// because w + step * 0.0 would turn a -0.0 weight into +0.0, and each weight
 /// is updated independently, so the sweep order does not matter.

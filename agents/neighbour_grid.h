@@ -2,7 +2,7 @@
 /// \file
 /// A uniform grid hash for fixed-radius neighbour search in a few dimensions
 /// (the memory-based approximators of section 3.3.3 look up the cases within
-/// tau_k of a query, eqs. 13 and 17, and the nearest case to compare with
+/// tau_k of a query, eqs.\ 13 and 17, and the nearest case to compare with
 /// tau_d). Space is cut into cells at least as wide as the search radius R,
 /// so every point within Euclidean distance R of a query lies in the query's
 /// cell or in one of its 3^D neighbours; only those cells are visited. The

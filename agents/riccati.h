@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// The continuous-time algebraic Riccati equation of section 5.1.1 (eq. 28
+/// The continuous-time algebraic Riccati equation of section 5.1.1 (eq.\ 28
 /// with dP/dt = 0, footnote 9):  Q + A^T P + P A - P B R^-1 B^T P = 0,
-/// and the LQR gain K = R^-1 B^T P (eq. 27).
+/// and the LQR gain K = R^-1 B^T P (eq.\ 27).
 
 #include <Eigen/Dense>
 

@@ -14,6 +14,7 @@
 ///  - on TERMINAL_STATE (a failure) the target is r alone: zero future value
 ///    (doc/DECISIONS.md, "terminal backup"). A trial cut at the step limit is
 ///    not terminal: the last update bootstraps from Q(x', u') as usual.
+///
 /// The hot path (one-step search and update) makes no virtual call and no
 /// allocation; the virtual Agent interface is crossed once per step, where the
 /// 1996 protocol hands the simulation a new Action: one small allocation per
@@ -118,7 +119,7 @@ class SarsaAgent final : public LearningAgent {
   }
 
   /// The TD(lambda) update of the last pair with delta = r + gamma Q(x', u') -
-  /// Q(x, u) (eqs. 6-7), and the next action. On TERMINAL_STATE the target is r
+  /// Q(x, u) (eqs.\ 6-7), and the next action. On TERMINAL_STATE the target is r
   /// alone and the result is null; with learning off, only the action.
   std::unique_ptr<Action> step(const Sensation* next_s, double reward) override {
     if (!parameters_.learning) {  // evaluation: the greedy policy, nothing updated

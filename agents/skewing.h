@@ -4,7 +4,9 @@
 /// transform applied to the state-action point before any function
 /// approximator sees it, so a uniform approximator gets non-uniform
 /// resolution. The paper's family is the signed k-th root
+/// \code{.unparsed}
 ///     s(x) = c + h sign(z) |z|^(1/k),   z = (x - c) / h,
+/// \endcode
 /// on the variable normalised by its range [c - h, c + h] and mapped back, so
 /// that the range's end points and centre are fixed points (doc/DECISIONS.md,
 /// "skewing normalisation"); `raw` applies sign(x)|x|^(1/k) to the value as it
@@ -60,7 +62,7 @@ class Skewing {
   /// Identity on n variables.
   static Skewing uniform(std::size_t n) { return Skewing(std::vector<SkewingFunction>(n)); }
   /// The paper's non-uniform skewing: the signed k[i]-th root on variable i
-  /// (state variables, then the action), e.g. k = {3, 2, 2} for the double
+  /// (state variables, then the action), e.g.\ k = {3, 2, 2} for the double
   /// integrator's p^(1/3), v^(1/2), a^(1/2). One exponent per range.
   static Skewing roots(const std::vector<double>& k, const std::vector<VariableRange>& ranges,
                        SkewingFunction::Normalisation normalisation = SkewingFunction::Normalisation::range);

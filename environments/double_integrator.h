@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The double integrator of section 5.1: a unit mass on a line, dp/dt = v,
-/// dv/dt = a (eqs. 24-25), cost p^2 + a^2 (Q = diag(0, 1) on [v p], R = 1).
+/// dv/dt = a (eqs.\ 24-25), cost p^2 + a^2 (Q = diag(0, 1) on [v p], R = 1).
 ///
 /// Integration (doc/DECISIONS.md, "integration and cost"): each decision step
 /// holds the action for `substeps` Euler steps of `dt`, updating v first and

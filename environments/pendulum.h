@@ -2,7 +2,7 @@
 /// \file
 /// The pendulum swing-up of section 5.2: a bar of mass m and length l held at
 /// one end, theta = 0 upright, dw/dt = 3/4 (alpha + m l g sin theta) / (m l^2),
-/// dtheta/dt = w (eq. 29); cost (D_2pi theta)^2 + w^2 + alpha^2 with the angle
+/// dtheta/dt = w (eq.\ 29); cost (D_2pi theta)^2 + w^2 + alpha^2 with the angle
 /// difference taken modulo 2 pi (footnote 11).
 ///
 /// Integration as for the double integrator (doc/DECISIONS.md): `substeps`

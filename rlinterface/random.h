@@ -13,7 +13,7 @@ namespace rli {
 /// the same (seed, stream) on every platform and standard library.
 class Random {
  public:
-  /// The generator for (seed, stream); distinct streams of one seed are independent sequences.
+  /// The generator for (seed, stream); distinct streams of one seed give different sequences.
   explicit Random(std::uint64_t seed = 0, std::uint64_t stream = 0) { reseed(seed, stream); }
 
   /// Restarts the generator as Random(seed, stream) would.

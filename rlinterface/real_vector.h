@@ -27,7 +27,7 @@ class RealVector {
   RealVector() = default;
   /// `size` zeros.
   explicit RealVector(std::size_t size) : size_(checked(size)) {}
-  /// The given values, e.g. RealVector{p, v}.
+  /// The given values, as in RealVector{p, v}.
   RealVector(std::initializer_list<double> values) : size_(checked(values.size())) {
     std::copy(values.begin(), values.end(), data_.begin());
   }

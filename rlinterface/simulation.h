@@ -11,6 +11,7 @@
 ///  - trials() always begins a fresh trial, abandoning one in progress;
 ///  - a trial cut at max_steps_per_trial is not terminal: the agent is not
 ///    told, and the next trial starts afresh.
+///
 /// The Simulation observes the agent and environment (non-owning); they must
 /// outlive it. It owns the current sensation and action.
 
@@ -58,7 +59,7 @@ class Simulation {
   /// A trial is in progress (started and not yet terminal or cut).
   bool in_trial() const { return in_trial_; }
   std::int64_t trial_steps() const { return trial_steps_; }  ///< steps of the current/last trial
-  /// Steps since init(), over all trials.
+  /// Steps taken so far, over all trials.
   std::int64_t total_steps() const { return total_steps_; }
   std::int64_t trial_count() const { return trial_count_; }  ///< trials started
 

@@ -14,6 +14,7 @@
 ///    value, exactly as after a failure. timed_out() tells the caller whether
 ///    the last trial ended at the limit or by the inner environment's own
 ///    terminal state (a failure, a goal).
+///
 /// The wrapper observes the inner environment (non-owning); the inner one must
 /// outlive it. It describes itself as the inner environment does.
 

@@ -83,3 +83,13 @@ target_compile_definitions(test_reproduce_quick PRIVATE
   PENDULUM_CASE_BASED_BINARY="$<TARGET_FILE:pendulum_case_based>"
   DOUBLE_INTEGRATOR_CMAC_BINARY="$<TARGET_FILE:double_integrator_cmac>")
 add_dependencies(test_reproduce_quick reproduce pendulum_case_based double_integrator_cmac)
+
+# API documentation (doc/Doxyfile, `make doc`): doxygen over the public headers
+# of rlinterface/, agents/ and environments/ must print no warning, e.g. for an
+# undocumented public member. Skipped where doxygen is missing
+# (.ci/install-deps.sh installs it).
+find_program(DOXYGEN_EXECUTABLE doxygen)
+if(DOXYGEN_EXECUTABLE)
+  add_test(NAME api_docs COMMAND sh ${T}/check_docs.sh ${CMAKE_CURRENT_BINARY_DIR}/api_docs)
+  set_tests_properties(api_docs PROPERTIES LABELS docs ENVIRONMENT "DOXYGEN=${DOXYGEN_EXECUTABLE}")
+endif()

@@ -7,9 +7,11 @@
 /// contract. doc/CONFORMANCE.md lists the contracts and what each failure
 /// means.
 ///
+/// \code
 ///   rli::testing::check_environment([] { return std::make_unique<MyEnvironment>(); });
 ///   rli::testing::check_agent([](std::uint64_t seed) { return std::make_unique<MyAgent>(seed); },
 ///                             [] { return std::make_unique<MyEnvironment>(); });
+/// \endcode
 ///
 /// Both drive three runs in lockstep, so nothing grows with trials x
 /// max_steps, and compare them step by step:
@@ -25,6 +27,7 @@
 ///    max_steps that the agent is not told of (Simulation::trials) and
 ///    TERMINAL_STATE at max_steps (TimeLimit), besides the environment's own
 ///    terminal states.
+///
 /// Every fresh object gets init(0, nullptr) first, as from Simulation::init.
 
 #include <cstdint>
