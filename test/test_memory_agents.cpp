@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE memory_agents
 #include <boost/test/unit_test.hpp>
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <string>
 #include <unistd.h>
@@ -120,31 +122,65 @@ BOOST_AUTO_TEST_CASE(bad_values_name_the_option) {
 }
 
 BOOST_AUTO_TEST_CASE(agents_are_built_and_run) {
-  class Sim final : public rli::Simulation {};
+  // Both agents with their default (the configs') parameters and Tables 2
+  // and 3's SARSA constants, on the skewed double integrator: the memory
+  // holds at most one case per visited step, every case lies in the skewed
+  // space, and 30 trials bring the cost down from the first trial's.
+  class CostSim final : public rli::Simulation {
+   public:
+    void collect_data(const rli::Sensation&, const rli::Action&, const rli::Sensation*, double r) override {
+      cost -= r;
+    }
+    double cost = 0.0;
+  };
   const auto sp = space();
-  rli::CaseBasedParameters cp;
-  cp.action_spacing = rli::ActionSpacing::raw;
   for (int which = 0; which < 2; ++which) {
-    std::unique_ptr<rli::LearningAgent> agent;
-    if (which == 0)
-      agent = std::make_unique<rli::SarsaAgent<rli::InstanceBased>>(rli::SarsaParameters{}, sp,
-                                                                     rli::InstanceBasedParameters{}, rli::Random(1, 2));
-    else
-      agent = std::make_unique<rli::SarsaAgent<rli::CaseBased>>(rli::SarsaParameters{}, sp, cp, rli::Random(1, 2));
-    rli::DoubleIntegrator env;
-    Sim sim;
-    sim.init(*agent, env);
-    sim.trials(3, 200);
-    BOOST_TEST(agent->num_cases() > 0u);
-    BOOST_TEST(agent->cases_refused() == 0u);
-    BOOST_TEST(!agent->memory_full());
+    BOOST_TEST_CONTEXT((which == 0 ? "instance-based" : "case-based")) {
+      rli::SarsaParameters sarsa;
+      sarsa.alpha = which == 0 ? 0.5 : 0.4;
+      sarsa.lambda = which == 0 ? 0.8 : 0.7;
+      std::unique_ptr<rli::LearningAgent> agent;
+      std::function<const double*(std::size_t)> case_point;
+      std::size_t dims = 0;
+      if (which == 0) {
+        auto a = std::make_unique<rli::SarsaAgent<rli::InstanceBased>>(sarsa, sp, rli::InstanceBasedParameters{},
+                                                                       rli::Random(1, 2));
+        case_point = [p = a.get()](std::size_t i) { return p->approximator().case_coordinates(i); };
+        dims = 3;
+        agent = std::move(a);
+      } else {
+        auto a = std::make_unique<rli::SarsaAgent<rli::CaseBased>>(sarsa, sp, rli::CaseBasedParameters{},
+                                                                   rli::Random(1, 2));
+        case_point = [p = a.get()](std::size_t i) { return p->approximator().case_coordinates(i); };
+        dims = 2;
+        agent = std::move(a);
+      }
+      rli::DoubleIntegrator env;
+      CostSim sim;
+      sim.init(*agent, env);
+      std::vector<double> cost;
+      for (int t = 0; t < 30; ++t) {
+        sim.cost = 0.0;
+        sim.trials(1, 200);
+        cost.push_back(sim.cost);
+      }
+      BOOST_TEST(agent->num_cases() > 0u);
+      BOOST_TEST(agent->num_cases() <= static_cast<std::size_t>(sim.total_steps()));
+      BOOST_TEST(agent->cases_refused() == 0u);
+      BOOST_TEST(!agent->memory_full());
+      // Range-normalised coordinates of the skewed double integrator: [-1, 1] on each variable.
+      for (std::size_t i = 0; i < agent->num_cases(); ++i)
+        for (std::size_t k = 0; k < dims; ++k) BOOST_TEST_REQUIRE(std::abs(case_point(i)[k]) <= 1.0 + 1e-12);
+      const double last = (cost[27] + cost[28] + cost[29]) / 3.0;
+      BOOST_TEST(last < cost[0] / 2.0, "trial 1 " << cost[0] << ", trials 28-30 " << last);
+    }
   }
   // A bounded memory reports its refusals.
   rli::InstanceBasedParameters small;
   small.max_cases = 2;
   rli::SarsaAgent<rli::InstanceBased> agent(rli::SarsaParameters{}, sp, small, rli::Random(1, 2));
   rli::DoubleIntegrator env;
-  Sim sim;
+  rli::Simulation sim;
   sim.init(agent, env);
   sim.trials(3, 200);
   BOOST_TEST(agent.num_cases() == 2u);
