@@ -5,6 +5,7 @@
 //
 // Exit status: 0 success, 1 runtime failure (missing folder or file,
 // malformed input, gnuplot failure), 2 usage error.
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -39,6 +40,7 @@ int usage_error(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGPIPE, SIG_IGN);  // a closed standard output must not hide the exit status
   std::string results = "results";
   rli::report::ReportOptions options;
   for (int i = 1; i < argc; ++i) {

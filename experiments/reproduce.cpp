@@ -64,7 +64,7 @@ int main(int argc, char* argv[]) {
     std::filesystem::remove(dir / "summary.json", ec);
 
     const auto start = std::chrono::steady_clock::now();
-    rli::InterruptGuard interrupt;
+    rli::InterruptGuard interrupt("reproduce");
     nlohmann::json configurations = nlohmann::json::array();
     std::vector<rli::ExperimentConfig> plan;
     for (const rli::PaperConfiguration& e : rli::paper_configurations()) {
@@ -86,6 +86,9 @@ int main(int argc, char* argv[]) {
       run_options.stop = &interrupt.flag();
       rli::RunResult run = rli::run_experiment(c, run_options);
       progress.finish();
+      if (run.threads_refused > 0)
+        std::fprintf(stderr, "reproduce: note: started %d of %d worker threads (%s); the results do not depend on it\n",
+                     run.threads, run.threads + run.threads_refused, run.thread_error.c_str());
       if (run.interrupted) {
         std::fprintf(stderr, "reproduce: interrupted; summary.json not written\n");
         return 130;

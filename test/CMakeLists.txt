@@ -93,3 +93,8 @@ if(DOXYGEN_EXECUTABLE)
   add_test(NAME api_docs COMMAND sh ${T}/check_docs.sh ${CMAKE_CURRENT_BINARY_DIR}/api_docs)
   set_tests_properties(api_docs PROPERTIES LABELS docs ENVIRONMENT "DOXYGEN=${DOXYGEN_EXECUTABLE}")
 endif()
+
+# Robustness in a hostile environment (doc/ROBUSTNESS.md): thread limits, a
+# closed standard output, reruns, stale temporaries, FIFOs, Ctrl-C.
+add_test(NAME robustness_hostile COMMAND bash ${T}/test_hostile.sh $<TARGET_FILE:double_integrator_cmac>)
+set_tests_properties(robustness_hostile PROPERTIES LABELS robustness TIMEOUT 600)

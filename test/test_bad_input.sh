@@ -17,7 +17,7 @@ expect() {
   local status=$1 pattern=$2
   shift 2
   rm -rf out
-  "$main" -o out "$@" >stdout.txt 2>stderr.txt
+  timeout 20 "$main" -o out "$@" >stdout.txt 2>stderr.txt
   local rc=$?
   local lines
   lines=$(wc -l <stderr.txt)
@@ -113,6 +113,39 @@ expect 2 "trials = 0 is not accepted; accepted: 1 to 100000000 $R" --config out_
 expect 2 "cannot read config file 'missing.ini' $R" --config missing.ini
 mkdir -p a_folder.ini
 expect 2 "config file 'a_folder.ini' is a folder; accepted: an INI file $R" --config a_folder.ini
+# extra words on the command line (a second value, an unquoted path with a space)
+expect 2 "argument '0.9' is not accepted; accepted: options as --name value \(quote a value that holds spaces\) $R" \
+  --sarsa.alpha 0.1 0.9
+expect 2 "argument 'run' is not accepted; accepted: options as --name value \(quote a value that holds spaces\) $R" \
+  --save-agent my run
+# bytes that are not UTF-8 (summary.json records every value as JSON text)
+expect 2 "save-agent: the value is not UTF-8 \(byte 0xff at offset 1\); accepted: UTF-8 text $R" --save-agent $'a\xffb.txt'
+expect 2 "load-agent: the value is not UTF-8 \(byte 0xc3 at offset 0\); accepted: UTF-8 text $R" --load-agent $'\xc3('
+expect 2 "config: the value is not UTF-8 \(byte 0xfe at offset 0\); accepted: UTF-8 text $R" --config $'\xfe.ini'
+printf '[cmac]\ntilings = 12:p,\xff\n' >latin1.ini
+expect 2 "cmac.tilings: the value is not UTF-8 \(byte 0xff at offset 5\); accepted: UTF-8 text $R" --config latin1.ini
+# what is not a regular file, or too large to be a configuration
+mkfifo fifo.ini
+expect 2 "config file 'fifo.ini' is not a regular file; accepted: an INI file $R" --config fifo.ini
+expect 2 "config file '/dev/zero' is not a regular file; accepted: an INI file $R" --config /dev/zero
+head -c 2000000 /dev/zero | tr '\0' '#' >huge.ini
+expect 2 "config file 'huge.ini' holds 2000000 bytes; accepted: an INI file of at most 1048576 bytes $R" --config huge.ini
+expect 2 "--load-agent: agent file 'fifo.ini': is not a regular file $R" --load-agent fifo.ini
+# a byte-order mark is skipped; NUL and other control characters are named
+printf '\xef\xbb\xbftrials = 0\n' >bom.ini
+expect 2 "trials = 0 is not accepted; accepted: 1 to 100000000 $R" --config bom.ini
+printf 'trials = 1\0x\n' >nul.ini
+expect 2 "config file 'nul.ini', line 1: the control character 0x00 is not accepted; accepted: text $R" --config nul.ini
+# --save-agent: checked before the run (not after it, with the agents lost)
+expect 2 "save-agent = a_folder.ini is a folder; accepted: a file in a folder that can be created and written $R" \
+  --save-agent a_folder.ini
+expect 2 "save-agent = /proc/rli_forbidden/a.txt: cannot create the folder \(No such file or directory\); accepted: a file in a folder that can be created and written $R" \
+  --save-agent /proc/rli_forbidden/a.txt
+expect 2 "save-agent = out/trials.csv is a result file of this run; accepted: a file outside out/ $R" --save-agent out/trials.csv
+expect 2 "save-agent = out/./summary.json is a result file of this run; accepted: a file outside out/ $R" \
+  --save-agent out/./summary.json
+expect 2 "save-agent = out/replications/r0.csv is a result file of this run; accepted: a file outside out/ $R" \
+  --save-agent out/replications/r0.csv
 # an output folder that cannot be created (tests run as root: use a path under a regular file)
 : >regular_file
 rm -rf out
@@ -133,6 +166,18 @@ if [[ $rc -eq 2 && $msg =~ ^$name:\ error:\ output\ =\ /proc/rli_forbidden/x:\ c
   echo "ok   [-o /proc/rli_forbidden/x]: $msg"
 else
   echo "FAIL [-o /proc/rli_forbidden/x]: exit $rc, '$msg'"
+  failures=$((failures + 1))
+fi
+
+# A name too long for the file system: the folders created on the way are removed.
+long=$(printf 'x%.0s' $(seq 1 300))
+"$main" --replications 1 --trials 1 -o "new_parent/sub/$long" >stdout.txt 2>stderr.txt
+rc=$?
+msg=$(cat stderr.txt)
+if [[ $rc -eq 2 && $msg == *"cannot create the folder (File name too long)"* && ! -e new_parent ]]; then
+  echo "ok   [-o new_parent/sub/x...x]: exit 2, nothing left"
+else
+  echo "FAIL [-o new_parent/sub/x...x]: exit $rc, '$msg'; left: $(ls -d new_parent 2>/dev/null)"
   failures=$((failures + 1))
 fi
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "experiments/lib/output_file.h"
 #include "experiments/lib/registry.h"
@@ -65,6 +66,9 @@ void write_agent_file(const std::filesystem::path& path, const ExperimentConfig&
 }
 
 std::vector<std::string> read_agent_file(const std::filesystem::path& path, const ExperimentConfig& c) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw error(path, "is not a regular file");  // a FIFO or a device would block or never end
   std::ifstream in(path);
   if (!in) throw error(path, "cannot be read");
   std::string line;

@@ -98,6 +98,10 @@ void save_replication(const std::filesystem::path& output, const ExperimentConfi
 
 ReplicationResult load_replication(const std::filesystem::path& file, const ExperimentConfig& c, int replication) {
   const std::string name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))  // a FIFO would block
+    throw CheckpointError("'" + name + "' is not a regular file; delete it to rerun replication " +
+                          std::to_string(replication));
   std::ifstream in(file);
   if (!in) throw CheckpointError("cannot read '" + name + "'");
   auto damaged = [&](int line, const std::string& why) {

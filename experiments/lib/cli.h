@@ -11,6 +11,8 @@
 namespace boost::program_options {
 class options_description;
 class variables_map;
+template <class charT>
+class basic_parsed_options;
 }  // namespace boost::program_options
 
 namespace rli::cli {
@@ -36,6 +38,14 @@ bool parse_command_line(int argc, char* argv[], const boost::program_options::op
 // or in a line of a configuration file (where names file and line).
 void reject_percent(const std::string& where, const std::string& text);
 void reject_percent(int argc, char* argv[]);
+
+// Boost.program_options keeps words that are not options as positional
+// arguments, which no main declares: refused, so that `--alpha 0.1 0.9` or an
+// unquoted path with a space is not silently cut short.
+void reject_positional(const boost::program_options::basic_parsed_options<char>& parsed);
+
+// The offset of the first byte that is not part of valid UTF-8, or npos.
+std::size_t invalid_utf8_offset(const std::string& text);
 
 // Parses "a,b,c" into finite numbers (spaces after a number allowed).
 // Returns false, with the offending item in bad_item, on a malformed one.

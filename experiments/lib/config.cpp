@@ -3,6 +3,7 @@
 #include <boost/any.hpp>
 #include <boost/program_options.hpp>
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -217,20 +218,63 @@ std::string any_to_string(const boost::any& v) {
   return o.str();
 }
 
+// summary.json records every value as JSON text, which must be UTF-8: a
+// value that is not is refused before the run, not when the summary is
+// written after it.
+void reject_non_utf8(const po::variables_map& vm) {
+  for (const auto& [name, value] : vm) {
+    const auto* text = boost::any_cast<std::string>(&value.value());
+    if (text == nullptr) continue;
+    const std::size_t bad = cli::invalid_utf8_offset(*text);
+    if (bad == std::string::npos) continue;
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>((*text)[bad]));
+    throw cli::UsageError(name + ": the value is not UTF-8 (byte " + byte + " at offset " + std::to_string(bad) +
+                          "); accepted: UTF-8 text");
+  }
+}
+
+// A configuration is a few kilobytes; the bound keeps /dev/zero-like input out.
+constexpr std::uintmax_t max_config_bytes = 1 << 20;
+
 void parse_file(const std::string& path, const po::options_description& options, po::variables_map& vm) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw cli::UsageError("config file '" + path + "' is a folder; accepted: an INI file");
-  std::ifstream file(path);
+  // A FIFO or a device would block or never end.
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw cli::UsageError("config file '" + path + "' is not a regular file; accepted: an INI file");
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw cli::UsageError("cannot read config file '" + path + "'");
-  std::stringstream in;
-  in << file.rdbuf();
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_config_bytes)
+    throw cli::UsageError("config file '" + path + "' holds " + std::to_string(size) +
+                          " bytes; accepted: an INI file of at most " + std::to_string(max_config_bytes) + " bytes");
+  std::string text(static_cast<std::size_t>(max_config_bytes) + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > max_config_bytes)
+    throw cli::UsageError("config file '" + path + "' holds more than " + std::to_string(max_config_bytes) +
+                          " bytes; accepted: an INI file of at most " + std::to_string(max_config_bytes) + " bytes");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
   {
-    std::istringstream lines(in.str());
+    std::istringstream lines(text);
     std::string line;
-    for (int n = 1; std::getline(lines, line); ++n)
-      cli::reject_percent("config file '" + path + "', line " + std::to_string(n), line.substr(0, line.find('#')));
+    for (int n = 1; std::getline(lines, line); ++n) {
+      const std::string where = "config file '" + path + "', line " + std::to_string(n);
+      // A NUL would cut every later message short; other control bytes do not belong in INI text.
+      for (const char ch : line) {
+        const auto u = static_cast<unsigned char>(ch);
+        if ((u < 0x20 && ch != '\t' && ch != '\r') || u == 0x7f) {
+          char byte[8];
+          std::snprintf(byte, sizeof byte, "0x%02x", u);
+          throw cli::UsageError(where + ": the control character " + byte + " is not accepted; accepted: text");
+        }
+      }
+      cli::reject_percent(where, line.substr(0, line.find('#')));
+    }
   }
+  std::istringstream in(text);
   try {
     po::store(po::parse_config_file(in, options, /*allow_unregistered=*/false), vm);
   } catch (const po::error& e) {
@@ -244,6 +288,7 @@ void finish(po::variables_map& vm, ExperimentConfig& c) {
   } catch (const std::invalid_argument& e) {  // a choice's conversion (registry.h, OptionGroup::add_choice)
     throw cli::UsageError(e.what());
   }
+  reject_non_utf8(vm);
   c.effective.clear();
   for (const auto& [name, value] : vm) c.effective[name] = any_to_string(value.value());
   c.validate();
@@ -274,7 +319,9 @@ bool load_config(int argc, char* argv[], const std::string& program, const std::
   po::variables_map vm;
   cli::reject_percent(argc, argv);
   try {
-    po::store(po::command_line_parser(argc, argv).options(all).run(), vm);
+    const auto parsed = po::command_line_parser(argc, argv).options(all).run();
+    cli::reject_positional(parsed);
+    po::store(parsed, vm);
   } catch (const po::error& e) {
     throw cli::UsageError(e.what());
   }
@@ -282,6 +329,7 @@ bool load_config(int argc, char* argv[], const std::string& program, const std::
     std::cout << top << "\n" << experiment_options(c) << "\n";
     return false;
   }
+  reject_non_utf8(vm);
   const std::string path = vm["config"].as<std::string>();
   if (!path.empty()) parse_file(path, all, vm);
   try {
@@ -301,7 +349,9 @@ ExperimentConfig config_from_file(const std::string& path, const std::vector<std
   po::variables_map vm;
   for (const auto& o : overrides) cli::reject_percent("argument '" + o + "'", o);
   try {
-    po::store(po::command_line_parser(overrides).options(all).run(), vm);
+    const auto parsed = po::command_line_parser(overrides).options(all).run();
+    cli::reject_positional(parsed);
+    po::store(parsed, vm);
   } catch (const po::error& e) {
     throw cli::UsageError(e.what());
   }

@@ -15,6 +15,7 @@
 #include "experiments/lib/config.h"
 #include "experiments/lib/factory.h"
 #include "experiments/lib/interrupt.h"
+#include "experiments/lib/output_file.h"
 #include "experiments/lib/progress.h"
 #include "experiments/lib/results_io.h"
 #include "experiments/lib/runner.h"
@@ -67,20 +68,73 @@ void check_before_run(const ExperimentConfig& c) {
   }
 }
 
-void prepare_output(const std::filesystem::path& out) {
-  auto fail = [&](const std::string& why) {
-    throw cli::UsageError("output = " + out.string() + ": " + why + "; accepted: a folder that can be created and written");
-  };
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) fail("cannot create the folder (" + ec.message() + ")");
-  if (!std::filesystem::is_directory(out, ec)) fail("not a folder");
-  const auto probe = out / (".write-probe." + std::to_string(::getpid()));
-  {
-    std::ofstream p(probe);
-    if (!p) fail("cannot write in the folder");
+namespace fs = std::filesystem;
+
+// Creates the missing folders of dir one at a time and returns those it
+// created, so that a refused path leaves nothing behind.
+std::vector<fs::path> create_folders(const fs::path& dir, std::error_code& ec) {
+  std::vector<fs::path> created;
+  fs::path p;
+  for (const auto& part : dir) {
+    p /= part;
+    if (part.empty() || fs::exists(p, ec)) continue;  // a file in the way fails at the next part
+    if (!fs::create_directory(p, ec)) {
+      if (ec) break;
+      continue;
+    }
+    created.push_back(p);
   }
-  std::filesystem::remove(probe, ec);
+  return created;
+}
+
+void remove_folders(const std::vector<fs::path>& created) {
+  std::error_code ec;
+  for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);
+}
+
+// Creates dir (if missing) and writes a probe file in it. Returns the error,
+// empty on success; with keep false the folders it created are removed again.
+std::string probe_folder(const fs::path& dir, bool keep) {
+  std::error_code ec;
+  const auto created = create_folders(dir, ec);
+  std::string why;
+  if (ec) why = "cannot create the folder (" + ec.message() + ")";
+  else if (!fs::is_directory(dir, ec)) why = "not a folder";
+  else {
+    const auto probe = dir / (".write-probe." + std::to_string(::getpid()));
+    {
+      std::ofstream p(probe);
+      if (!p) why = "cannot write in the folder";
+    }
+    fs::remove(probe, ec);
+  }
+  if (!why.empty() || !keep) remove_folders(created);
+  return why;
+}
+
+void prepare_output(const fs::path& out) {
+  const std::string why = probe_folder(out, true);
+  if (!why.empty())
+    throw cli::UsageError("output = " + out.string() + ": " + why + "; accepted: a folder that can be created and written");
+}
+
+// --save-agent is written at the end of the run: everything that would make
+// it fail there, with the run's work lost, is refused here.
+void check_save_agent(const fs::path& file, const fs::path& out) {
+  const std::string accepted = "; accepted: a file in a folder that can be created and written";
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw cli::UsageError("save-agent = " + file.string() + " is a folder" + accepted);
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw cli::UsageError("save-agent = " + file.string() + " is not a regular file" + accepted);
+  const fs::path target = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  const fs::path folder = fs::weakly_canonical(fs::absolute(out, ec), ec);
+  if (target == folder / "trials.csv" || target == folder / "summary.json" ||
+      target.parent_path() == checkpoint_folder(folder))
+    throw cli::UsageError("save-agent = " + file.string() + " is a result file of this run; accepted: a file outside " +
+                          out.string() + "/");
+  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  const std::string why = probe_folder(parent, false);
+  if (!why.empty()) throw cli::UsageError("save-agent = " + file.string() + ": " + why + accepted);
 }
 
 }  // namespace
@@ -111,6 +165,7 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
     if (resume && !c.save_agent.empty())
       throw cli::UsageError("--save-agent cannot be combined with --resume (the kept replications hold no agent); "
                             "accepted: rerun without --resume");
+    if (!c.save_agent.empty()) check_save_agent(c.save_agent, c.output);
     std::vector<std::string> loaded_agents;
     if (!c.load_agent.empty()) {
       try {
@@ -119,7 +174,7 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
         throw cli::UsageError(std::string("--load-agent: ") + e.what());
       }
     }
-    const std::filesystem::path out = c.output;
+    const fs::path out = c.output;
     prepare_output(out);
 
     Checkpoints done;
@@ -134,8 +189,19 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
     } else {
       remove_checkpoints(out);  // a fresh run: stale checkpoints of an earlier run must not be mixed in
     }
+    // An earlier run's summary must not stay beside this run's files, should
+    // this run fail or be interrupted; temporaries of killed runs go too.
+    std::error_code ec;
+    fs::remove(out / "summary.json", ec);
+    remove_stale_temporaries(out, {"trials.csv", "summary.json"});
+    remove_stale_temporaries(checkpoint_folder(out), {});
+    if (!c.save_agent.empty()) {
+      const fs::path agent(c.save_agent);
+      remove_stale_temporaries(agent.has_parent_path() ? agent.parent_path() : fs::path("."),
+                               {agent.filename().string()});
+    }
 
-    InterruptGuard interrupt;
+    InterruptGuard interrupt(program);
     ProgressLine progress(c.id());
     RunOptions options;
     options.progress = [&](const Progress& p) { progress(p); };
@@ -146,6 +212,9 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
     options.save_agents = !c.save_agent.empty();
     RunResult run = run_experiment(c, options);
     progress.finish();
+    if (run.threads_refused > 0)
+      std::fprintf(stderr, "%s: note: started %d of %d worker threads (%s); the results do not depend on it\n",
+                   program.c_str(), run.threads, run.threads + run.threads_refused, run.thread_error.c_str());
     for (std::size_t r = 0; r < done.present.size(); ++r)
       if (done.present[r]) run.replications[r] = std::move(done.results[r]);
 
@@ -159,17 +228,20 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
                    command_line.c_str());
       return 130;
     }
+    // The agents first: should they fail to be written, the checkpoints are
+    // still there and no summary.json marks the run complete.
+    if (!c.save_agent.empty()) {
+      std::vector<std::string> blocks;
+      for (const auto& rep : run.replications) blocks.push_back(rep.agent_state);
+      write_agent_file(c.save_agent, c, blocks);
+    }
     write_trials_csv(out / "trials.csv", c, run);
     const auto entry = summary_entry(c, run, "trials.csv");
     write_json(out / "summary.json",
                summary_document(c.replications, c.seed, run.wall_seconds, nlohmann::json::array({entry})));
     remove_checkpoints(out);  // the run is complete: trials.csv holds every replication
-    if (!c.save_agent.empty()) {
-      std::vector<std::string> blocks;
-      for (const auto& rep : run.replications) blocks.push_back(rep.agent_state);
-      write_agent_file(c.save_agent, c, blocks);
+    if (!c.save_agent.empty())
       std::printf("%s: saved %d agents to %s\n", program.c_str(), c.replications, c.save_agent.c_str());
-    }
 
     const auto& cost = entry["cost"];
     const auto& steps = entry["steps"];

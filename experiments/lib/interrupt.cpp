@@ -1,6 +1,10 @@
 #include "experiments/lib/interrupt.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
+#include <unistd.h>
 
 namespace rli {
 
@@ -9,9 +13,19 @@ std::atomic<bool> g_stop{false};
 volatile std::sig_atomic_t g_signal = 0;
 static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set from a signal handler");
 
+// Written by the handler with write(2), the only output that is safe there.
+char g_message[512];
+std::size_t g_message_length = 0;
+
 extern "C" void on_signal(int sig) {
-  if (g_signal == 0) g_signal = sig;
+  const bool first = g_signal == 0;
+  if (first) g_signal = sig;
   g_stop.store(true);
+  if (first && g_message_length > 0) {
+    const int saved = errno;
+    (void)!::write(2, g_message, g_message_length);
+    errno = saved;
+  }
 }
 
 struct sigaction g_old_int {}, g_old_term {};
@@ -25,9 +39,17 @@ void install(int sig, struct sigaction* old) {
 }
 }  // namespace
 
-InterruptGuard::InterruptGuard() {
+InterruptGuard::InterruptGuard(const std::string& program) {
   g_stop.store(false);
   g_signal = 0;
+  g_message_length = 0;
+  if (!program.empty()) {
+    const std::string text = std::string(isatty(2) ? "\n" : "") + program +
+                             ": interrupt received: stopping after the current trials, finished replications are "
+                             "kept; interrupt again to stop at once\n";
+    g_message_length = std::min(text.size(), sizeof g_message);
+    std::memcpy(g_message, text.data(), g_message_length);
+  }
   install(SIGINT, &g_old_int);
   install(SIGTERM, &g_old_term);
 }

@@ -1,5 +1,8 @@
 #include "experiments/lib/output_file.h"
 
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <stdexcept>
 #include <system_error>
 #include <unistd.h>
@@ -33,6 +36,23 @@ void OutputFile::commit() {
   std::filesystem::rename(temporary_, path_, ec);
   if (ec) throw std::runtime_error("cannot move '" + temporary_.string() + "' into place: " + ec.message());
   committed_ = true;
+}
+
+void remove_stale_temporaries(const std::filesystem::path& folder, const std::vector<std::string>& names) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return;
+  std::vector<std::filesystem::path> doomed;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    const auto tmp = name.rfind(".tmp.");
+    if (tmp == std::string::npos || tmp == 0) continue;
+    if (!names.empty() && std::find(names.begin(), names.end(), name.substr(0, tmp)) == names.end()) continue;
+    const std::string digits = name.substr(tmp + 5);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) doomed.push_back(entry.path());
+  }
+  for (const auto& p : doomed) std::filesystem::remove(p, ec);
 }
 
 }  // namespace rli

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace rli {
 
@@ -23,5 +25,10 @@ class OutputFile {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+// Removes NAME.tmp.PID files in folder left by a process that no longer
+// runs (a killed run); a live process's temporaries are kept. With names
+// empty, every NAME qualifies.
+void remove_stale_temporaries(const std::filesystem::path& folder, const std::vector<std::string>& names);
 
 }  // namespace rli

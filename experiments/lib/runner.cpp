@@ -3,6 +3,7 @@
 #include <chrono>
 #include <sstream>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "experiments/lib/factory.h"
@@ -135,7 +136,20 @@ RunResult run_experiment(const ExperimentConfig& c, const RunOptions& options) {
   };
   const int threads = std::min(resolve_threads(c.threads), n);
   std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+  // A thread that cannot be created (a process or memory limit) is not an
+  // error: the results do not depend on the thread count, so the run goes on
+  // with the threads it has, or in this thread when it has none.
+  for (int i = 0; i < threads; ++i) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error& e) {
+      run.threads_refused = threads - i;
+      run.thread_error = e.what();
+      break;
+    }
+  }
+  run.threads = static_cast<int>(pool.size());
+  if (pool.empty()) worker();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };

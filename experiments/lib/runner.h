@@ -35,6 +35,9 @@ struct RunResult {
   std::vector<ReplicationResult> replications;
   double wall_seconds = 0.0;
   bool interrupted = false;  // stopped before every (not skipped) replication finished
+  int threads = 0;           // worker threads started
+  int threads_refused = 0;   // worker threads the system would not create
+  std::string thread_error;  // why, when it would not
 };
 
 // Progress of a run, reported from the calling thread about twice a second.

@@ -168,6 +168,8 @@ std::vector<TrialRow> read_trials_csv(const fs::path& csv) {
 RunResults load_results(const fs::path& results_dir) {
   if (!fs::is_directory(results_dir)) fail("results folder not found: " + results_dir.string());
   const fs::path summary_path = results_dir / "summary.json";
+  if (fs::exists(summary_path) && !fs::is_regular_file(summary_path))  // a FIFO would block
+    fail(summary_path.string() + " is not a regular file");
   std::ifstream in(summary_path);
   if (!in) fail("cannot open " + summary_path.string());
   const std::string file = summary_path.string();
