@@ -19,6 +19,13 @@
 /// and optionally (SavableApproximator, for --save-agent / --load-agent)
 ///   save(ostream), load(istream)       the learned parameters, exactly
 /// \endcode
+///
+/// value() and evaluate_candidates() are not const: they may use the
+/// approximator's scratch space (the memory-based ones gather neighbours
+/// there) and record the search (ReusesSearch: visit_candidate(c) refers to
+/// the candidates of the last evaluate_candidates() call). An approximator
+/// therefore serves one agent, and one thread, at a time; the queries that
+/// are truly const (Cmac::value, the traces, the weights) are marked so.
 
 #include <concepts>
 #include <cstddef>
@@ -33,8 +40,8 @@ template <class A>
 /// num_candidates and num_cases (see approximator.h). Cmac, InstanceBased,
 /// CaseBased and NaiveCmac model it.
 concept StateActionApproximator = requires(A& a, const A& ca, const double* p, double* q, double d) {
-  { ca.value(p) } -> std::convertible_to<double>;
-  ca.evaluate_candidates(p, q);
+  { a.value(p) } -> std::convertible_to<double>;
+  a.evaluate_candidates(p, q);
   a.begin_trial();
   a.visit(p, d, d);
   a.update(d);
@@ -45,7 +52,9 @@ concept StateActionApproximator = requires(A& a, const A& ca, const double* p, d
 /// Optionally (the CMAC): a visit of a candidate of the last one-step search
 /// that reuses the search's tiles, and Q at the last visited point from the
 /// tiles the visit stored. Both give exactly what visit(point) and
-/// value(point) give; they only save recomputing the tiles.
+/// value(point) give; they only save recomputing the tiles. The order is
+/// the agent's: evaluate_candidates(x), then visit_candidate(c) for one of
+/// its candidates, then visited_value() until the next visit.
 template <class A>
 concept ReusesSearch = requires(A& a, const A& ca, std::size_t c, double d) {
   a.visit_candidate(c, d, d);

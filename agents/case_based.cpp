@@ -162,7 +162,7 @@ void CaseBased::action_weights(double u, double* w) const {
   for (std::size_t j = 0; j < actions_; ++j) w[j] /= sum;
 }
 
-void CaseBased::gather(const double* z, double radius2) const {
+void CaseBased::gather(const double* z, double radius2) {
   near_.clear();
   for_each_candidate_case(grid_, static_cast<std::uint32_t>(num_cases_), z, [&](std::uint32_t i) {
     const double d2 = state_distance2(&coords_[i * state_size_], z);
@@ -194,7 +194,7 @@ double CaseBased::combine(double a, const double* b, const double* w) const {
   return (1.0 - parameters_.rho) * a + parameters_.rho * s;
 }
 
-double CaseBased::value(const double* point) const {
+double CaseBased::value(const double* point) {
   space_.map(point, z_.data());
   gather(z_.data(), radius_k2_);  // NN_q, eq. 17
   double a = 0.0;
@@ -203,7 +203,7 @@ double CaseBased::value(const double* point) const {
   return combine(a, b_.data(), wu_.data());
 }
 
-void CaseBased::evaluate_candidates(const double* state, double* q) const {
+void CaseBased::evaluate_candidates(const double* state, double* q) {
   const std::size_t S = state_size_;
   std::copy_n(state, S, z_.data());
   z_[S] = ranges_[S].lo;
@@ -218,7 +218,7 @@ void CaseBased::evaluate_candidates(const double* state, double* q) const {
     q[c] = combine(a, b_.data(), &candidate_weights_[c * actions_]);
 }
 
-void CaseBased::evaluate_candidates_naive(const double* state, double* q) const {
+void CaseBased::evaluate_candidates_naive(const double* state, double* q) {
   std::vector<double> point(state, state + state_size_);
   point.push_back(0.0);
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
@@ -269,7 +269,7 @@ std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const
   return append(z.data(), q, qa.data());
 }
 
-void CaseBased::neighbours(const double* state, std::vector<std::uint32_t>& out) const {
+void CaseBased::neighbours(const double* state, std::vector<std::uint32_t>& out) {
   out.clear();
   std::copy_n(state, state_size_, z_.data());
   z_[state_size_] = ranges_[state_size_].lo;

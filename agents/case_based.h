@@ -124,11 +124,11 @@ class CaseBased {
   const std::vector<double>& action_positions() const { return action_positions_; }
 
   /// Q at a state-action point (eqs. 17-19).
-  double value(const double* point) const;
+  double value(const double* point);
   /// Q at every candidate action: the state's neighbours are found once.
-  void evaluate_candidates(const double* state, double* q) const;
+  void evaluate_candidates(const double* state, double* q);
   /// The same by calling value() per candidate (reference for tests).
-  void evaluate_candidates_naive(const double* state, double* q) const;
+  void evaluate_candidates_naive(const double* state, double* q);
 
   /// Clears the eligibility traces (the start of a trial).
   void begin_trial() { traces_.clear(); }
@@ -145,7 +145,7 @@ class CaseBased {
   /// action values qa (size num_actions()); returns its index.
   std::uint32_t add_case(const double* state, double q, std::span<const double> qa);
   /// The cases within tau_k^x of `state`, by index (ascending).
-  void neighbours(const double* state, std::vector<std::uint32_t>& out) const;
+  void neighbours(const double* state, std::vector<std::uint32_t>& out);
   /// Case i's state in search coordinates (scaled, wrapped).
   const double* case_coordinates(std::size_t i) const { return &coords_[i * state_size_]; }
 
@@ -171,7 +171,7 @@ class CaseBased {
   /// w^u_j(u) = K^u(d^u_j) / sum_l K^u(d^u_l), u in search coordinates.
   void action_weights(double u, double* w) const;
   /// near_ = the cases within radius2 (on d^x) of z, in index order.
-  void gather(const double* z, double radius2) const;
+  void gather(const double* z, double radius2);
   /// A = sum w^x_i Q_i and B_j = sum w^x_i Q_ij (into b) over near_; false
   /// if near_ is empty.
   bool blend(double& a, double* b) const;
@@ -198,12 +198,12 @@ class CaseBased {
   std::size_t num_cases_ = 0;
   ActiveTraces traces_;
   std::size_t cases_refused_ = 0;
-  mutable std::vector<double> z_;        ///< S + 1
-  mutable std::vector<double> b_;        ///< N
-  mutable std::vector<double> wu_;       ///< N
-  mutable std::vector<double> scratch_;  ///< N
-  mutable std::vector<Neighbour> near_;
-  mutable std::vector<double> weights_;
+  std::vector<double> z_;        ///< S + 1
+  std::vector<double> b_;        ///< N
+  std::vector<double> wu_;       ///< N
+  std::vector<double> scratch_;  ///< N
+  std::vector<Neighbour> near_;
+  std::vector<double> weights_;
 };
 
 }  // namespace rli

@@ -149,7 +149,7 @@ double Cmac::value(const double* point) const {
   return q;
 }
 
-void Cmac::evaluate_candidates(const double* state, double* q) const {
+void Cmac::evaluate_candidates(const double* state, double* q) {
   double partial = 0.0;
   for (std::size_t i = 0; i < state_tilings_.size(); ++i) {
     const Tiling& t = state_tilings_[i];

@@ -94,7 +94,7 @@ class Cmac {
   /// Q at a state-action point (eq. 10).
   double value(const double* point) const;
   /// Q at every candidate action for this state (the fast one-step search).
-  void evaluate_candidates(const double* state, double* q) const;
+  void evaluate_candidates(const double* state, double* q);
   /// The same by evaluating value() per candidate (reference for tests).
   void evaluate_candidates_naive(const double* state, double* q) const;
   /// The active tile of every tiling, in summation order.
@@ -183,8 +183,8 @@ class Cmac {
   std::vector<double> weights_;
   ActiveTraces traces_;
   double trace_value_;  ///< 1 / |F|
-  mutable std::vector<std::uint64_t> scratch_keys_;        ///< last search: state part of each action tiling's key
-  mutable std::vector<std::uint32_t> search_state_tiles_;  ///< last search: tiles of the action-free tilings
+  std::vector<std::uint64_t> scratch_keys_;        ///< last search: state part of each action tiling's key
+  std::vector<std::uint32_t> search_state_tiles_;  ///< last search: tiles of the action-free tilings
   std::vector<std::uint32_t> visited_tiles_;               ///< F(x, u) of the last visit, in summation order
 };
 

@@ -108,7 +108,7 @@ double InstanceBased::full_distance2(const double* c, const double* z, double st
   return d2;
 }
 
-void InstanceBased::gather(const double* z, double radius2, bool state_only) const {
+void InstanceBased::gather(const double* z, double radius2, bool state_only) {
   near_.clear();
   for_each_candidate_case(grid_, static_cast<std::uint32_t>(values_.size()), z, [&](std::uint32_t i) {
     const double* c = &coords_[i * dims_];
@@ -119,7 +119,7 @@ void InstanceBased::gather(const double* z, double radius2, bool state_only) con
   if (grid_) sort_by_index(near_);
 }
 
-double InstanceBased::value_at(const double* z) const {
+double InstanceBased::value_at(const double* z) {
   gather(z, radius_k2_, /*state_only=*/false);  // NN_q, eq. 13
   double sum_w = 0.0, sum_wq = 0.0;
   for (const Neighbour& n : near_) {
@@ -130,12 +130,12 @@ double InstanceBased::value_at(const double* z) const {
   return sum_w > 0.0 ? sum_wq / sum_w : 0.0;  // eq. 14; no neighbour: 0
 }
 
-double InstanceBased::value(const double* point) const {
+double InstanceBased::value(const double* point) {
   space_.map(point, z_.data());
   return value_at(z_.data());
 }
 
-void InstanceBased::evaluate_candidates(const double* state, double* q) const {
+void InstanceBased::evaluate_candidates(const double* state, double* q) {
   const std::size_t A = dims_ - state_size_;
   // The cases whose state lies within tau_k of the state, found once, then
   // filtered per candidate action; in index order, as value() sums them.
@@ -185,7 +185,7 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) const {
   }
 }
 
-void InstanceBased::evaluate_candidates_naive(const double* state, double* q) const {
+void InstanceBased::evaluate_candidates_naive(const double* state, double* q) {
   const std::size_t A = dims_ - state_size_;
   std::vector<double> point(state, state + state_size_);
   point.resize(dims_);
@@ -230,7 +230,7 @@ std::uint32_t InstanceBased::add_case(const double* point, double q) {
   return append(z.data(), q);
 }
 
-void InstanceBased::neighbours(const double* point, std::vector<std::uint32_t>& out) const {
+void InstanceBased::neighbours(const double* point, std::vector<std::uint32_t>& out) {
   out.clear();
   space_.map(point, z_.data());
   gather(z_.data(), radius_k2_, /*state_only=*/false);

@@ -97,11 +97,11 @@ class InstanceBased {
   std::size_t state_size() const { return state_size_; }
 
   /// Q at a state-action point (eqs. 13-14).
-  double value(const double* point) const;
+  double value(const double* point);
   /// Q at every candidate action (the state's neighbours are looked up once).
-  void evaluate_candidates(const double* state, double* q) const;
+  void evaluate_candidates(const double* state, double* q);
   /// The same by calling value() per candidate (reference for tests).
-  void evaluate_candidates_naive(const double* state, double* q) const;
+  void evaluate_candidates_naive(const double* state, double* q);
 
   /// Clears the eligibility traces (the start of a trial).
   void begin_trial() { traces_.clear(); }
@@ -120,7 +120,7 @@ class InstanceBased {
   /// tau_d says; returns its index, or throws std::length_error when full.
   std::uint32_t add_case(const double* point, double q);
   /// The cases within tau_k of `point`, by index (ascending).
-  void neighbours(const double* point, std::vector<std::uint32_t>& out) const;
+  void neighbours(const double* point, std::vector<std::uint32_t>& out);
   /// Case i's point in search coordinates (scaled, wrapped).
   const double* case_coordinates(std::size_t i) const { return &coords_[i * dims_]; }
 
@@ -144,8 +144,8 @@ class InstanceBased {
   double full_distance2(const double* c, const double* z, double state_d2) const;
   /// near_ = the cases within radius2 of z (whole point, or its state part
   /// only), in index order.
-  void gather(const double* z, double radius2, bool state_only) const;
-  double value_at(const double* z) const;  ///< z in search coordinates
+  void gather(const double* z, double radius2, bool state_only);
+  double value_at(const double* z);  ///< z in search coordinates
   std::uint32_t append(const double* z, double q);
 
   InstanceBasedParameters parameters_;
@@ -163,10 +163,10 @@ class InstanceBased {
   ActiveTraces traces_;
   std::size_t cases_refused_ = 0;
   /// Scratch, reused every call (no allocation in steady state).
-  mutable std::vector<double> z_;
-  mutable std::vector<Neighbour> near_;
-  mutable std::vector<double> weights_;
-  mutable std::vector<double> sum_w_, sum_wq_;  ///< per candidate, for the one-step search
+  std::vector<double> z_;
+  std::vector<Neighbour> near_;
+  std::vector<double> weights_;
+  std::vector<double> sum_w_, sum_wq_;  ///< per candidate, for the one-step search
   bool sorted_candidates_ = false;              ///< one action variable, candidates ascending
 };
 

@@ -209,7 +209,7 @@ class SarsaAgent final : public LearningAgent {
   }
 
   /// Q at point_ (the last visited pair) with the current weights.
-  double visited_value() const {
+  double visited_value() {
     if constexpr (ReusesSearch<Approximator>) {
       return approximator_.visited_value();
     } else {

@@ -142,8 +142,8 @@ BOOST_AUTO_TEST_CASE(cmac_search_after_learning) {
   auto naive = bench::make_sarsa(ctx, bench::make_naive_cmac(c, ctx));
   bench::run_trials(c, *fast, 5);
   bench::run_trials(c, *naive, 5);
-  const Cmac& f = fast->approximator();
-  const NaiveCmac& n = naive->approximator();
+  Cmac& f = fast->approximator();
+  NaiveCmac& n = naive->approximator();
   const std::size_t C = f.num_candidates();
   BOOST_TEST_REQUIRE(n.num_candidates() == C);
   const auto ranges = ctx.space.skewed_ranges();

@@ -266,7 +266,7 @@ Measurement measure(const rli::ExperimentConfig& c, const std::string& variant, 
   const std::size_t C = cand.size();
   // value(): at every visited state, each candidate action in turn.
   {
-    const A& a = *warmed;
+    A& a = *warmed;
     std::vector<double> queries;
     for (std::size_t i = 0; i < n_points; ++i)
       for (std::size_t k = 0; k < C; ++k) {
@@ -281,7 +281,7 @@ Measurement measure(const rli::ExperimentConfig& c, const std::string& variant, 
   }
   // evaluate_candidates(): the one-step search at every visited state.
   {
-    const A& a = *warmed;
+    A& a = *warmed;
     std::vector<double> q(C);
     double sum = 0.0;
     m.search_ns = ns_per_call(n_points, o.min_time, o.repeats, [&](std::size_t i) {

@@ -45,7 +45,7 @@ template <class M>
 class NaiveMemory : public M {
  public:
   using M::M;
-  void evaluate_candidates(const double* state, double* q) const { M::evaluate_candidates_naive(state, q); }
+  void evaluate_candidates(const double* state, double* q) { M::evaluate_candidates_naive(state, q); }
 };
 
 inline InstanceBasedParameters instance_parameters(const ExperimentConfig& c) {
