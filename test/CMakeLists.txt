@@ -98,3 +98,6 @@ endif()
 # closed standard output, reruns, stale temporaries, FIFOs, Ctrl-C.
 add_test(NAME robustness_hostile COMMAND bash ${T}/test_hostile.sh $<TARGET_FILE:double_integrator_cmac>)
 set_tests_properties(robustness_hostile PROPERTIES LABELS robustness TIMEOUT 600)
+# Checkpoints and agent files under resume: --save-agent resumed, checksums, a replaced --load-agent, CRLF.
+add_test(NAME robustness_checkpoints COMMAND bash ${T}/test_checkpoints.sh $<TARGET_FILE:double_integrator_cmac>)
+set_tests_properties(robustness_checkpoints PROPERTIES LABELS robustness TIMEOUT 600)

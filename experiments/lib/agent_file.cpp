@@ -1,6 +1,7 @@
 #include "experiments/lib/agent_file.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -55,13 +56,22 @@ void write_agent_file(const std::filesystem::path& path, const ExperimentConfig&
                       const std::vector<std::string>& blocks) {
   OutputFile file(path);
   auto& out = file.stream();
-  out << "rli-agent-file " << kAgentFileVersion << "\n";
-  out << "configuration " << c.id() << "\n";
-  for (const auto& [key, value] : structural_options(c)) out << "key " << key << " = " << value << "\n";
-  out << "replications " << blocks.size() << "\n";
-  for (std::size_t r = 0; r < blocks.size(); ++r)
-    out << "replication " << r << "\n" << blocks[r] << "end-replication\n";
-  out << "end-file\n";
+  std::uint32_t crc = 0;  // over every line before the checksum line
+  auto emit = [&](const std::string& text) {
+    crc = crc32(text, crc);
+    out << text;
+  };
+  emit("rli-agent-file " + std::to_string(kAgentFileVersion) + "\n");
+  emit("configuration " + c.id() + "\n");
+  for (const auto& [key, value] : structural_options(c)) emit("key " + key + " = " + value + "\n");
+  emit("replications " + std::to_string(blocks.size()) + "\n");
+  for (std::size_t r = 0; r < blocks.size(); ++r) {
+    emit("replication " + std::to_string(r) + "\n");
+    emit(blocks[r]);
+    emit("end-replication\n");
+  }
+  emit("end-file\n");
+  out << "crc32 " << crc32_hex(crc) << "\n";
   file.commit();
 }
 
@@ -69,16 +79,24 @@ std::vector<std::string> read_agent_file(const std::filesystem::path& path, cons
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw error(path, "is not a regular file");  // a FIFO or a device would block or never end
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw error(path, "cannot be read");
   std::string line;
-  if (!std::getline(in, line) || line.rfind("rli-agent-file ", 0) != 0) throw error(path, "not an agent file");
+  std::uint32_t crc = 0;
+  // One line without its end (CRLF read as LF), added to the checksum.
+  auto next = [&]() -> bool {
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    crc = crc32(line + "\n", crc);
+    return true;
+  };
+  if (!next() || line.rfind("rli-agent-file ", 0) != 0) throw error(path, "not an agent file");
   if (line != "rli-agent-file " + std::to_string(kAgentFileVersion))
     throw error(path, "format '" + line.substr(15) + "', this program reads format " + std::to_string(kAgentFileVersion));
-  if (!std::getline(in, line) || line != "configuration " + c.id())
+  if (!next() || line != "configuration " + c.id())
     throw error(path, "was saved for '" + (line.size() > 14 ? line.substr(14) : line) + "', this run is " + c.id());
   std::vector<std::pair<std::string, std::string>> stored;
-  while (std::getline(in, line) && line.rfind("key ", 0) == 0) {
+  while (next() && line.rfind("key ", 0) == 0) {
     const auto eq = line.find(" = ");
     if (eq == std::string::npos) throw error(path, "malformed line '" + line + "'");
     stored.emplace_back(line.substr(4, eq - 4), line.substr(eq + 3));
@@ -94,25 +112,35 @@ std::vector<std::string> read_agent_file(const std::filesystem::path& path, cons
   }
   std::size_t count = 0;
   if (line.rfind("replications ", 0) != 0) throw error(path, "malformed (no replication count)");
-  try {
-    count = std::stoul(line.substr(13));
-  } catch (const std::exception&) {
+  const std::string digits = line.substr(13);
+  if (digits.empty() || digits.size() > 7 || digits.find_first_not_of("0123456789") != std::string::npos)
     throw error(path, "malformed replication count");
-  }
+  count = std::stoul(digits);
   if (count < static_cast<std::size_t>(c.replications))
     throw error(path, "holds " + std::to_string(count) + " replications, this run needs " +
                           std::to_string(c.replications));
   std::vector<std::string> blocks;
   for (std::size_t r = 0; r < count; ++r) {
-    if (!std::getline(in, line) || line != "replication " + std::to_string(r))
+    if (!next() || line != "replication " + std::to_string(r))
       throw error(path, "is truncated or malformed at replication " + std::to_string(r));
     std::string block;
-    while (std::getline(in, line) && line != "end-replication") block += line + "\n";
-    if (!in) throw error(path, "is truncated in replication " + std::to_string(r));
-    blocks.push_back(std::move(block));
+    bool ended = false;
+    while (next()) {
+      if (line == "end-replication") {
+        ended = true;
+        break;
+      }
+      block += line + "\n";
+    }
+    if (!ended) throw error(path, "is truncated in replication " + std::to_string(r));
+    if (r < static_cast<std::size_t>(c.replications)) blocks.push_back(std::move(block));
   }
-  if (!std::getline(in, line) || line != "end-file") throw error(path, "is truncated (no end-file)");
-  blocks.resize(static_cast<std::size_t>(c.replications));
+  if (!next() || line != "end-file") throw error(path, "is truncated (no end-file)");
+  const std::uint32_t expected = crc;
+  if (!std::getline(in, line)) throw error(path, "is truncated (no checksum line)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "crc32 " + crc32_hex(expected))
+    throw error(path, "is damaged: the checksum does not match (the file was changed after it was saved)");
   return blocks;
 }
 

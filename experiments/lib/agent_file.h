@@ -4,7 +4,7 @@
 // and a format version. Text, with doubles in hexadecimal floating point so
 // a reload is exact:
 //
-//   rli-agent-file 1
+//   rli-agent-file 2
 //   configuration double_integrator/cmac/uniform
 //   key skewing = uniform            (one line per structural option)
 //   replications 36
@@ -13,11 +13,13 @@
 //   end-replication
 //   ...
 //   end-file
+//   crc32 1a2b3c4d                   (CRC-32 of every line before it)
 //
 // Loading checks the version, that every structural option (environment,
 // approximator, skewing, candidate actions, cmac.*, instance.*, case.*, and
 // the environment's variable ranges) matches the current configuration, and
-// that the file is complete; each failure is one clear std::runtime_error.
+// that the file is complete and unchanged (the checksum); each failure is one
+// clear std::runtime_error. CRLF line ends read as LF.
 
 #include <filesystem>
 #include <string>
@@ -27,7 +29,7 @@
 
 namespace rli {
 
-inline constexpr int kAgentFileVersion = 1;
+inline constexpr int kAgentFileVersion = 2;
 
 // The options an agent's learned parameters depend on, with their values.
 std::vector<std::pair<std::string, std::string>> structural_options(const ExperimentConfig& c);

@@ -1,6 +1,9 @@
 #include "experiments/lib/checkpoint.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -45,8 +48,10 @@ std::map<std::string, std::string> replication_options(const ExperimentConfig& c
   std::map<std::string, std::string> o;
   for (const auto& [key, value] : c.effective)
     if (key != "threads" && key != "output" && key != "config" && key != "replications" && key != "report_trial" &&
-        key != "help")
+        key != "help" && key != "save-agent")
       o[key] = one_line(value);
+  // The loaded agents by their content: a file replaced at the same path is another start.
+  if (!c.load_agent.empty() && !c.load_agent_digest.empty()) o["load-agent"] = c.load_agent_digest;
   return o;
 }
 
@@ -76,8 +81,7 @@ std::filesystem::path checkpoint_file(const std::filesystem::path& output, int r
 
 void save_replication(const std::filesystem::path& output, const ExperimentConfig& c, int replication,
                       const ReplicationResult& result) {
-  OutputFile file(checkpoint_file(output, replication));
-  auto& out = file.stream();
+  std::ostringstream out;  // the checksum line covers every line before it
   out << magic << ' ' << checkpoint_format_version << '\n';
   out << "# configuration " << c.id() << '\n';
   out << "# hash " << configuration_hash(c) << '\n';
@@ -93,6 +97,14 @@ void save_replication(const std::filesystem::path& output, const ExperimentConfi
         << '\n';
   }
   out << "# end " << result.trials.size() << '\n';
+  if (!result.agent_state.empty()) {  // --save-agent: the agent, so that a resumed run can still save it
+    if (result.agent_state.back() != '\n') throw std::logic_error("an agent's saved state ends without a newline");
+    out << "# agent " << std::count(result.agent_state.begin(), result.agent_state.end(), '\n') << '\n'
+        << result.agent_state;
+  }
+  const std::string body = out.str();
+  OutputFile file(checkpoint_file(output, replication));
+  file.stream() << body << "# crc32 " << crc32_hex(crc32(body)) << '\n';
   file.commit();
 }
 
@@ -102,37 +114,62 @@ ReplicationResult load_replication(const std::filesystem::path& file, const Expe
   if (!std::filesystem::is_regular_file(file, ec))  // a FIFO would block
     throw CheckpointError("'" + name + "' is not a regular file; delete it to rerun replication " +
                           std::to_string(replication));
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw CheckpointError("cannot read '" + name + "'");
-  auto damaged = [&](int line, const std::string& why) {
+  auto damaged = [&](std::size_t line, const std::string& why) {
     return CheckpointError("'" + name + "' is damaged (line " + std::to_string(line) + ": " + why +
                            "); delete it to rerun replication " + std::to_string(replication));
   };
+  // Lines without their end (a CR of CRLF line ends included): the checksum is
+  // over the lines, so a file converted to CRLF still reads.
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+  }
+  if (lines.empty() || !starts_with(lines[0], magic)) throw damaged(1, "not a replication file");
+  if (lines[0] != std::string(magic) + " " + std::to_string(checkpoint_format_version))
+    throw CheckpointError("'" + name + "' has format '" + lines[0].substr(2) + "'; this program reads version " +
+                          std::to_string(checkpoint_format_version) + "; rerun without --resume");
+  if (!starts_with(lines.back(), "# crc32 ")) throw damaged(lines.size(), "truncated (no checksum line)");
+  {
+    std::uint32_t crc = 0;
+    for (std::size_t i = 0; i + 1 < lines.size(); ++i) crc = crc32(lines[i] + "\n", crc);
+    if (lines.back().substr(8) != crc32_hex(crc))
+      throw damaged(lines.size(), "the checksum does not match: the file was changed after it was written");
+  }
+  lines.pop_back();
+
+  std::size_t n = 0;  // lines[n - 1] is the current line
   std::string line;
-  int n = 0;
   auto next = [&]() -> bool {
-    if (!std::getline(in, line)) return false;
-    ++n;
+    if (n >= lines.size()) return false;
+    line = lines[n++];
     return true;
   };
-  if (!next() || !starts_with(line, magic)) throw damaged(1, "not a replication file");
-  if (line != std::string(magic) + " " + std::to_string(checkpoint_format_version))
-    throw CheckpointError("'" + name + "' has format '" + line.substr(2) + "'; this program reads version " +
-                          std::to_string(checkpoint_format_version) + "; rerun without --resume");
-
+  (void)next();
   ReplicationResult result;
   std::string configuration, hash, status;
   long stored_replication = -1;
   std::map<std::string, std::string> options;
   bool header_done = false;
+  auto count_of = [&](const std::string& text, unsigned long long max, const std::string& what) {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || text[0] == '-' || errno == ERANGE || v > max) throw damaged(n, "bad " + what);
+    return v;
+  };
   while (!header_done) {
     if (!next()) throw damaged(n, "the header ends early");
     if (starts_with(line, "# configuration ")) configuration = line.substr(16);
     else if (starts_with(line, "# hash ")) hash = line.substr(7);
-    else if (starts_with(line, "# replication ")) stored_replication = std::atol(line.c_str() + 14);
+    else if (starts_with(line, "# replication "))
+      stored_replication = static_cast<long>(count_of(line.substr(14), 1000000, "replication"));
     else if (starts_with(line, "# status ")) status = line.substr(9);
     else if (starts_with(line, "# message ")) result.message = line.substr(10);
-    else if (starts_with(line, "# cases_refused ")) result.cases_refused = std::strtoull(line.c_str() + 16, nullptr, 10);
+    else if (starts_with(line, "# cases_refused "))
+      result.cases_refused = static_cast<std::size_t>(count_of(line.substr(16), SIZE_MAX, "cases_refused"));
     else if (line == "# message") result.message.clear();
     else if (starts_with(line, "# option ")) {
       const auto eq = line.find(" = ", 9);
@@ -170,8 +207,8 @@ ReplicationResult load_replication(const std::filesystem::path& file, const Expe
   bool ended = false;
   while (next()) {
     if (starts_with(line, "# end ")) {
-      const long count = std::atol(line.c_str() + 6);
-      if (count != static_cast<long>(result.trials.size())) throw damaged(n, "trial count does not match");
+      if (count_of(line.substr(6), 100000000, "trial count") != result.trials.size())
+        throw damaged(n, "trial count does not match");
       ended = true;
       break;
     }
@@ -181,27 +218,33 @@ ReplicationResult load_replication(const std::filesystem::path& file, const Expe
     while (k < 5 && std::getline(fields, f[k], ',')) ++k;
     std::string rest;
     if (k != 5 || std::getline(fields, rest)) throw damaged(n, "expected 5 fields");
-    char* end = nullptr;
-    errno = 0;
-    const long trial = std::strtol(f[0].c_str(), &end, 10);
-    if (*end != '\0' || trial != static_cast<long>(result.trials.size()) + 1) throw damaged(n, "bad trial number");
+    if (count_of(f[0], 100000000, "trial number") != result.trials.size() + 1) throw damaged(n, "bad trial number");
     TrialRecord r;
-    const long steps = std::strtol(f[1].c_str(), &end, 10);
-    if (*end != '\0' || f[1].empty() || steps < 0 || steps > 1000000000L) throw damaged(n, "bad steps");
-    r.steps = static_cast<int>(steps);
+    r.steps = static_cast<int>(count_of(f[1], static_cast<unsigned long long>(c.max_steps), "steps"));
+    char* end = nullptr;
     r.cost = std::strtod(f[2].c_str(), &end);
-    if (*end != '\0' || f[2].empty()) throw damaged(n, "bad cost");
-    const unsigned long long cases = std::strtoull(f[3].c_str(), &end, 10);
-    if (*end != '\0' || f[3].empty() || errno == ERANGE) throw damaged(n, "bad cases");
-    r.cases = static_cast<std::size_t>(cases);
+    if (*end != '\0' || f[2].empty() || !std::isfinite(r.cost)) throw damaged(n, "bad cost");
+    r.cases = static_cast<std::size_t>(count_of(f[3], SIZE_MAX, "cases"));
     if (f[4] != "0" && f[4] != "1") throw damaged(n, "bad in_bounds");
     r.in_bounds = f[4] == "1";
     result.trials.push_back(r);
   }
   if (!ended) throw damaged(n, "truncated");
+  if (next()) {
+    if (!starts_with(line, "# agent ")) throw damaged(n, "unexpected line after the trials");
+    const auto count = count_of(line.substr(8), lines.size(), "agent line count");
+    for (unsigned long long i = 0; i < count; ++i) {
+      if (!next()) throw damaged(n, "the agent is truncated");
+      result.agent_state += line + "\n";
+    }
+    if (next()) throw damaged(n, "unexpected line after the agent");
+  }
   if (!result.diverged && static_cast<int>(result.trials.size()) != c.trials)
     throw damaged(n, "it holds " + std::to_string(result.trials.size()) + " trials, the run has " +
                          std::to_string(c.trials));
+  if (!c.save_agent.empty() && result.agent_state.empty())
+    throw CheckpointError("--resume --save-agent: '" + name + "' holds no agent (its run had no --save-agent); "
+                          "accepted: resume without --save-agent, or run without --resume to start over");
   return result;
 }
 

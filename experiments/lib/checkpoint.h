@@ -6,9 +6,10 @@
 // <output>/replications/r<k>.csv holds replication k: a header with a format
 // version, the configuration id, a hash of every option that can change the
 // replication's numbers and those options themselves, then one line per trial
-// with the cost as a hexadecimal float (exact round trip). Each file is
+// with the cost as a hexadecimal float (exact round trip), with --save-agent
+// the learned agent, and a CRC-32 of all the lines before it. Each file is
 // written under a temporary name and renamed into place, so a file that exists
-// is complete.
+// is complete; the checksum catches changes made after.
 
 #include <cstdint>
 #include <filesystem>
@@ -29,11 +30,12 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr int checkpoint_format_version = 1;
+inline constexpr int checkpoint_format_version = 2;
 
 // The options that decide a replication's numbers: every effective option
-// except threads, output, config, replications and report_trial (replication
-// r depends only on (seed, r) and the rest of the configuration).
+// except threads, output, config, replications, report_trial and save-agent
+// (replication r depends only on (seed, r) and the rest of the
+// configuration); load-agent by the loaded file's content.
 std::map<std::string, std::string> replication_options(const ExperimentConfig& c);
 
 // 64-bit FNV-1a hash of replication_options(c), as 16 hexadecimal digits.

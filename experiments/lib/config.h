@@ -68,6 +68,7 @@ struct ExperimentConfig {
   std::string output;         // result folder
   std::string save_agent;     // write every replication's learned agent here at the end (agent_file.h)
   std::string load_agent;     // start every replication from the agents saved here
+  std::string load_agent_digest;  // the content of the load_agent file, set when it is read (checkpoints)
 
   SarsaParameters sarsa;
   CandidateActions candidates;  // sarsa.action_levels, sarsa.action_placement

@@ -162,14 +162,12 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
       return 0;
     }
     check_before_run(c);
-    if (resume && !c.save_agent.empty())
-      throw cli::UsageError("--save-agent cannot be combined with --resume (the kept replications hold no agent); "
-                            "accepted: rerun without --resume");
     if (!c.save_agent.empty()) check_save_agent(c.save_agent, c.output);
     std::vector<std::string> loaded_agents;
     if (!c.load_agent.empty()) {
       try {
         loaded_agents = read_agent_file(c.load_agent, c);
+        c.load_agent_digest = file_digest(c.load_agent);
       } catch (const std::runtime_error& e) {
         throw cli::UsageError(std::string("--load-agent: ") + e.what());
       }

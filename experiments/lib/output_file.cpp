@@ -1,6 +1,8 @@
 #include "experiments/lib/output_file.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cerrno>
 #include <csignal>
 #include <stdexcept>
@@ -36,6 +38,41 @@ void OutputFile::commit() {
   std::filesystem::rename(temporary_, path_, ec);
   if (ec) throw std::runtime_error("cannot move '" + temporary_.string() + "' into place: " + ec.message());
   committed_ = true;
+}
+
+std::uint32_t crc32(std::string_view data, std::uint32_t crc) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) != 0 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  for (const char ch : data) crc = table[(crc ^ static_cast<unsigned char>(ch)) & 0xffu] ^ (crc >> 8);
+  return ~crc;
+}
+
+std::string crc32_hex(std::uint32_t crc) {
+  char buffer[12];
+  std::snprintf(buffer, sizeof buffer, "%08x", static_cast<unsigned>(crc));
+  return buffer;
+}
+
+std::string file_digest(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + path.string() + "'");
+  std::uint32_t crc = 0;
+  std::uintmax_t bytes = 0;
+  std::string buffer(1 << 16, '\0');
+  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+    const auto got = static_cast<std::size_t>(in.gcount());
+    crc = crc32(std::string_view(buffer.data(), got), crc);
+    bytes += got;
+  }
+  return "crc32:" + crc32_hex(crc) + ", " + std::to_string(bytes) + " bytes";
 }
 
 void remove_stale_temporaries(const std::filesystem::path& folder, const std::vector<std::string>& names) {
