@@ -69,7 +69,7 @@ class NaiveCmac {
   double value(const double* point) const { return cmac_.value(point); }
 
   /// Every tiling of every candidate point, one candidate after the other.
-  void evaluate_candidates(const double* state, double* q) const {
+  void evaluate_candidates(const double* state, double* q) {
     const std::size_t action_size = point_.size() - state_size_;
     std::copy_n(state, state_size_, point_.begin());
     for (std::size_t c = 0; c < cmac_.num_candidates(); ++c) {
@@ -113,7 +113,7 @@ class NaiveCmac {
   std::vector<double> candidates_;  ///< the candidates' action parts, row after row
   std::vector<double> traces_;      ///< one per weight
   std::vector<std::uint32_t> tiles_;
-  mutable std::vector<double> point_;
+  std::vector<double> point_;
   double trace_value_;
 };
 
