@@ -4,7 +4,9 @@
 // (time, p, v, a, cumulative cost) as CSV: the data behind Figures 10, 11.
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <iostream>
 
 #include "agents/lqr_agent.h"
@@ -67,6 +69,9 @@ int main(int argc, char* argv[]) {
     simulation.init(agent, environment);
     simulation.trials(1, max_steps);
 
+    if (!std::isfinite(simulation.cost()))
+      throw std::runtime_error(std::string("the cumulative cost is ") + (simulation.cost() > 0 ? "inf" : "not finite") +
+                               " (beyond double precision); accepted: a start state whose cost is finite");
     const auto& P = agent.solution().P;
     const auto& K = agent.solution().K;
     std::printf("LQR gain K = [%.6f %.6f] (state p, v); P = [[%.6f %.6f] [%.6f %.6f]]\n", K(0, 0), K(0, 1),

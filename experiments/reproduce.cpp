@@ -66,6 +66,7 @@ int main(int argc, char* argv[]) {
     const auto start = std::chrono::steady_clock::now();
     rli::InterruptGuard interrupt("reproduce");
     nlohmann::json configurations = nlohmann::json::array();
+    std::vector<std::string> non_finite;  // reported figures that are not finite: the run fails
     std::vector<rli::ExperimentConfig> plan;
     for (const rli::PaperConfiguration& e : rli::paper_configurations()) {
       if (!only.empty() && e.id().find(only) == std::string::npos) continue;
@@ -97,10 +98,17 @@ int main(int argc, char* argv[]) {
       rli::write_trials_csv(dir / csv, c, run);
       configurations.push_back(rli::summary_entry(c, run, csv));
       const auto& last = configurations.back();
-      auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
-      std::printf("%-40s trial %3d: cost %10.4f (se %.4f)  steps %6.1f  all in bounds from %s%s\n", c.id().c_str(),
-                  last["report_trial"].get<int>(), number(last["cost"]["mean"]), number(last["cost"]["se"]),
-                  number(last["steps"]["mean"]),
+      for (const auto& f : rli::non_finite_figures(last)) non_finite.push_back(c.id() + " " + f);
+      // Only finite numbers are printed; an undefined one is n/a.
+      auto number = [](const nlohmann::json& v, const char* format) {
+        char buffer[64];
+        if (v.is_number() && std::isfinite(v.get<double>())) std::snprintf(buffer, sizeof buffer, format, v.get<double>());
+        else std::snprintf(buffer, sizeof buffer, "%s", "n/a");
+        return std::string(buffer);
+      };
+      std::printf("%-40s trial %3d: cost %10s (se %s)  steps %6s  all in bounds from %s%s\n", c.id().c_str(),
+                  last["report_trial"].get<int>(), number(last["cost"]["mean"], "%.4f").c_str(),
+                  number(last["cost"]["se"], "%.4f").c_str(), number(last["steps"]["mean"], "%.1f").c_str(),
                   last["first_all_in_bounds_trial"].is_null()
                       ? "never"
                       : std::to_string(last["first_all_in_bounds_trial"].get<int>()).c_str(),
@@ -114,6 +122,12 @@ int main(int argc, char* argv[]) {
     rli::report::write_report(dir, report_options);
     std::printf("reproduce: %zu configurations, %d replications each, in %.2f s; report: %s\n", plan.size(),
                 replications, wall, (dir / "REPORT.md").c_str());
+    if (!non_finite.empty()) {
+      std::string list;
+      for (const auto& f : non_finite) list += (list.empty() ? "" : ", ") + f;
+      std::fprintf(stderr, "reproduce: error: the reported %s are not finite (null in summary.json)\n", list.c_str());
+      return 1;
+    }
     return 0;
   });
 }

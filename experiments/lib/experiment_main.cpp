@@ -234,7 +234,14 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
       write_agent_file(c.save_agent, c, blocks);
     }
     write_trials_csv(out / "trials.csv", c, run);
-    const auto entry = summary_entry(c, run, "trials.csv");
+    auto entry = summary_entry(c, run, "trials.csv");
+    const auto non_finite = non_finite_figures(entry);
+    std::string non_finite_list;
+    for (const auto& f : non_finite) non_finite_list += (non_finite_list.empty() ? "" : ", ") + f;
+    if (!non_finite.empty())
+      entry["messages"].push_back(c.id() + ": " + non_finite_list + " at trial " +
+                                  std::to_string(entry["report_trial"].get<int>()) +
+                                  " are not finite (the costs exceed double precision); null in summary.json");
     write_json(out / "summary.json",
                summary_document(c.replications, c.seed, run.wall_seconds, nlohmann::json::array({entry})));
     remove_checkpoints(out);  // the run is complete: trials.csv holds every replication
@@ -243,11 +250,17 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
 
     const auto& cost = entry["cost"];
     const auto& steps = entry["steps"];
-    auto number = [](const nlohmann::json& x) { return x.is_number() ? x.get<double>() : std::nan(""); };
+    // Only finite numbers are printed; an undefined one (the sd of one replication) is n/a.
+    auto number = [](const nlohmann::json& x, int precision) {
+      if (!x.is_number() || !std::isfinite(x.get<double>())) return std::string("n/a");
+      char buffer[64];
+      std::snprintf(buffer, sizeof buffer, "%.*f", precision, x.get<double>());
+      return std::string(buffer);
+    };
     std::printf("%s: trial %d, %d replications: ", c.id().c_str(), entry["report_trial"].get<int>(), c.replications);
     if (cost["n"].get<int>() > 0)
-      std::printf("cost %.4f (se %.4f, sd %.4f), steps %.1f", number(cost["mean"]), number(cost["se"]),
-                  number(cost["sd"]), number(steps["mean"]));
+      std::printf("cost %s (se %s, sd %s), steps %s", number(cost["mean"], 4).c_str(), number(cost["se"], 4).c_str(),
+                  number(cost["sd"], 4).c_str(), number(steps["mean"], 1).c_str());
     else
       std::printf("no replication reached the reported trial");
     if (entry["first_all_in_bounds_trial"].is_null())
@@ -263,7 +276,10 @@ int experiment_main(int argc, char* argv[], const std::string& program, const st
     if (diverged > 0)
       std::fprintf(stderr, "%s: error: %d of %d replications diverged (see the messages above and summary.json)\n",
                    program.c_str(), diverged, c.replications);
-    return diverged > 0 ? 1 : 0;
+    if (!non_finite.empty())
+      std::fprintf(stderr, "%s: error: the reported %s are not finite (see the messages above and summary.json)\n",
+                   program.c_str(), non_finite_list.c_str());
+    return diverged > 0 || !non_finite.empty() ? 1 : 0;
   });
 }
 

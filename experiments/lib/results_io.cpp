@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <string_view>
 #include <sys/utsname.h>
 
 #include "git_commit.h"  // generated: RLI_GIT_COMMIT
@@ -127,6 +128,20 @@ nlohmann::json summary_document(int replications, std::uint64_t seed, double wal
   d["commit"] = RLI_GIT_COMMIT;
   d["configurations"] = configurations;
   return d;
+}
+
+std::vector<std::string> non_finite_figures(const nlohmann::json& entry) {
+  std::vector<std::string> bad;
+  for (const char* block : {"cost", "steps"}) {
+    const auto& b = entry.at(block);
+    const int n = b.at("n").get<int>();
+    for (const char* key : {"mean", "sd", "se"}) {
+      const auto& x = b.at(key);
+      const bool defined = std::string_view(key) == "mean" ? n >= 1 : n >= 2;
+      if (defined && (!x.is_number() || !std::isfinite(x.get<double>()))) bad.push_back(std::string(block) + "." + key);
+    }
+  }
+  return bad;
 }
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& document) {

@@ -4,6 +4,8 @@
 // (doc/OUTPUTS.md).
 
 #include <filesystem>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "experiments/lib/config.h"
@@ -21,6 +23,11 @@ nlohmann::json summary_entry(const ExperimentConfig& c, const RunResult& run, co
 // {"replications", "seed", "wall_seconds", "commit", "date", "machine", "configurations": [...]}
 nlohmann::json summary_document(int replications, std::uint64_t seed, double wall_seconds,
                                 const nlohmann::json& configurations);
+
+// The statistics of a summary entry that are not finite ("cost.mean", ...):
+// a mean over at least one replication, an sd or se over at least two.
+// summary.json would hold them as null, so a run that has any fails.
+std::vector<std::string> non_finite_figures(const nlohmann::json& entry);
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& document);
 

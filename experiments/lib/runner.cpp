@@ -1,6 +1,7 @@
 #include "experiments/lib/runner.h"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 #include <mutex>
 #include <system_error>
@@ -75,6 +76,14 @@ ReplicationResult run_replication(const ExperimentConfig& c, int replication, co
       result.diverged = true;
       result.message = c.id() + ", replication " + std::to_string(replication) + ", trial " + std::to_string(t) +
                        ": " + e.what();
+      finish();
+      return result;
+    }
+    if (!std::isfinite(sim.cost)) {  // never reported as a result: the replication stops as if it diverged
+      result.diverged = true;
+      result.message = c.id() + ", replication " + std::to_string(replication) + ", trial " + std::to_string(t) +
+                       ": the trial's cost is " + (std::isnan(sim.cost) ? "nan" : sim.cost > 0 ? "inf" : "-inf") +
+                       " (beyond double precision)";
       finish();
       return result;
     }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
 #include <limits>
 #include <fstream>
 #include <sstream>
@@ -28,16 +31,36 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
+// One value as T. An integer must be an integral number within T's range:
+// nlohmann converts 1e300 to int by a cast whose result is undefined.
+template <typename T>
+T convert(const json& value, const char* key, const std::string& where) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (value.is_number()) {
+      const double x = value.get<double>();
+      const bool integral = value.is_number_integer() || (std::isfinite(x) && x == std::floor(x));
+      const bool in_range = value.is_number_unsigned()
+                                ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                                : x >= static_cast<double>(std::numeric_limits<T>::min()) &&
+                                      x <= static_cast<double>(std::numeric_limits<T>::max());
+      if (!integral || !in_range)
+        fail(where + ": key \"" + key + "\" is not an integer in range (" + value.dump() + ")");
+      if (value.is_number_float()) return static_cast<T>(x);
+    }
+  }
+  try {
+    return value.get<T>();
+  } catch (const json::exception&) {
+    fail(where + ": key \"" + key + "\" has the wrong type (" + value.type_name() + ")");
+  }
+}
+
 // Typed access to a required key, with the location in the error message.
 template <typename T>
 T required(const json& object, const char* key, const std::string& where) {
   const auto it = object.find(key);
   if (it == object.end()) fail(where + ": missing key \"" + key + "\"");
-  try {
-    return it->get<T>();
-  } catch (const json::exception&) {
-    fail(where + ": key \"" + key + "\" has the wrong type (" + it->type_name() + ")");
-  }
+  return convert<T>(*it, key, where);
 }
 
 // Typed access to an optional key: absent or null gives nullopt.
@@ -45,11 +68,7 @@ template <typename T>
 std::optional<T> optional_key(const json& object, const char* key, const std::string& where) {
   const auto it = object.find(key);
   if (it == object.end() || it->is_null()) return std::nullopt;
-  try {
-    return it->get<T>();
-  } catch (const json::exception&) {
-    fail(where + ": key \"" + key + "\" has the wrong type (" + it->type_name() + ")");
-  }
+  return convert<T>(*it, key, where);
 }
 
 StatBlock read_stat_block(const json& object, const char* key, const std::string& where) {
@@ -57,7 +76,10 @@ StatBlock read_stat_block(const json& object, const char* key, const std::string
   if (it == object.end() || !it->is_object()) fail(where + ": missing object \"" + key + "\"");
   const std::string inner = where + "." + key;
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  return StatBlock{.mean = required<double>(*it, "mean", inner),
+  // A null mean: no replication to average (every one diverged), or a
+  // figure beyond double precision; the runner writes null, never NaN.
+  if (it->find("mean") == it->end()) fail(inner + ": missing key \"mean\"");
+  return StatBlock{.mean = optional_key<double>(*it, "mean", inner).value_or(kNaN),
                    .sd = optional_key<double>(*it, "sd", inner).value_or(kNaN),
                    .se = optional_key<double>(*it, "se", inner).value_or(kNaN),
                    .n = optional_key<std::size_t>(*it, "n", inner)};

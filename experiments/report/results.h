@@ -22,7 +22,8 @@
 namespace rli::report {
 
 // Mean, plain standard deviation and standard error as written by the runner.
-// sd and se are NaN when the JSON has null (a single replication); n is the
+// sd and se are NaN when the JSON has null (a single replication), the mean
+// when it has null (no replication to average); n is the
 // number of replications behind the statistics when the runner records it
 // (diverged replications are left out of it).
 struct StatBlock {
