@@ -8,11 +8,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "experiments/lib/cli.h"
 #include "experiments/lib/config.h"
 #include "experiments/lib/interrupt.h"
+#include "experiments/lib/output_file.h"
 #include "experiments/lib/paper_configurations.h"
 #include "experiments/lib/progress.h"
 #include "experiments/lib/results_io.h"
@@ -36,7 +39,7 @@ int main(int argc, char* argv[]) {
     std::string results = "results", only;
     int replications = 36, threads = 0;
     std::uint64_t seed = 1997;
-    bool quick = false, no_figures = false;
+    bool quick = false, no_figures = false, resume = false;
     po::options_description options(
         "reproduce: runs every configuration of the paper's Tables 6 and 7 and writes the report.\n\n"
         "Usage: reproduce [--results DIR] [--quick] [options]\n\nOptions");
@@ -49,7 +52,9 @@ int main(int argc, char* argv[]) {
         ("threads", po::value(&threads)->default_value(threads), "worker threads, 0 = all cores (results do not depend on it)")
         ("quick", po::bool_switch(&quick), "smoke run: 2 replications, 10 trials per configuration")
         ("only", po::value(&only)->default_value(only), "run only configurations whose id contains this text")
-        ("no-figures", po::bool_switch(&no_figures), "write the report without calling gnuplot");
+        ("no-figures", po::bool_switch(&no_figures), "write the report without calling gnuplot")
+        ("resume", po::bool_switch(&resume),
+         "continue an interrupted run: keep the configurations it finished (same options)");
     po::variables_map vm;
     if (!rli::cli::parse_command_line(argc, argv, options, vm)) return 0;
     rli::cli::require_range("--replications", replications, 1, 1000000);
@@ -59,9 +64,22 @@ int main(int argc, char* argv[]) {
     const std::filesystem::path dir = results;
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create results folder '" + results + "': " + ec.message());
+    auto unusable = [&](const std::string& why) {
+      throw rli::cli::UsageError("results = " + results + ": " + why +
+                                 "; accepted: a folder that can be created and written");
+    };
+    if (ec) unusable("cannot create the folder (" + ec.message() + ")");
+    {
+      const auto probe = dir / ".write-probe";
+      if (!std::ofstream(probe)) unusable("cannot write in the folder");
+      std::filesystem::remove(probe, ec);
+    }
     // A summary from an earlier run must not survive next to new data.
     std::filesystem::remove(dir / "summary.json", ec);
+    // Each finished configuration is kept here until the summary is written,
+    // so that an interrupted run can be resumed (--resume).
+    const std::filesystem::path kept = dir / "finished";
+    if (!resume) std::filesystem::remove_all(kept, ec);
 
     const auto start = std::chrono::steady_clock::now();
     rli::InterruptGuard interrupt("reproduce");
@@ -77,8 +95,59 @@ int main(int argc, char* argv[]) {
     }
     if (plan.empty()) throw rli::cli::UsageError("--only " + only + " matches no configuration");
 
+    // Only finite numbers are printed; an undefined one is n/a.
+    auto number = [](const nlohmann::json& v, const char* format) {
+      char buffer[64];
+      if (v.is_number() && std::isfinite(v.get<double>())) std::snprintf(buffer, sizeof buffer, format, v.get<double>());
+      else std::snprintf(buffer, sizeof buffer, "%s", "n/a");
+      return std::string(buffer);
+    };
+    auto print_line = [&](const nlohmann::json& last) {
+      std::printf("%-40s trial %3d: cost %10s (se %s)  steps %6s  all in bounds from %s%s\n",
+                  last["id"].get<std::string>().c_str(), last["report_trial"].get<int>(),
+                  number(last["cost"]["mean"], "%.4f").c_str(), number(last["cost"]["se"], "%.4f").c_str(),
+                  number(last["steps"]["mean"], "%.1f").c_str(),
+                  last["first_all_in_bounds_trial"].is_null()
+                      ? "never"
+                      : std::to_string(last["first_all_in_bounds_trial"].get<int>()).c_str(),
+                  last["diverged_replications"].get<int>() > 0 ? "  DIVERGED replications" : "");
+      std::fflush(stdout);
+    };
+    // A kept configuration of an interrupted run, if it is this one's and its CSV is unchanged.
+    auto reuse = [&](const rli::ExperimentConfig& c, const std::string& csv) -> std::optional<nlohmann::json> {
+      const auto record = kept / (file_name(c.id()) + ".json");
+      if (!resume || !std::filesystem::is_regular_file(record, ec)) return std::nullopt;
+      nlohmann::json k;
+      try {
+        std::ifstream in(record);
+        k = nlohmann::json::parse(in);
+        nlohmann::json there = k.at("entry").at("config"), here = c.effective;
+        there.erase("threads");
+        here.erase("threads");
+        if (there != here)
+          throw rli::cli::UsageError("--resume: '" + record.string() +
+                                     "' was written with other options; resume with the options of the interrupted "
+                                     "run, or run without --resume to start over");
+        if (k.at("csv").get<std::string>() != rli::file_digest(dir / csv)) return std::nullopt;  // rerun it
+      } catch (const nlohmann::json::exception&) {
+        return std::nullopt;
+      } catch (const std::runtime_error& e) {
+        if (dynamic_cast<const rli::cli::UsageError*>(&e) != nullptr) throw;
+        return std::nullopt;
+      }
+      return k.at("entry");
+    };
+
+    int reused = 0;
     for (std::size_t k = 0; k < plan.size(); ++k) {
       const auto& c = plan[k];
+      if (auto entry = reuse(c, file_name(c.id()) + ".csv")) {
+        configurations.push_back(*entry);
+        ++reused;
+        for (const auto& f : rli::non_finite_figures(*entry)) non_finite.push_back(c.id() + " " + f);
+        print_line(*entry);
+        continue;
+      }
       std::string label = std::to_string(k + 1);  // appended, not prepended: GCC 12 -Wrestrict false positive
       label.append("/").append(std::to_string(plan.size())).append("] ").append(c.id());
       rli::ProgressLine progress(std::string("[").append(label));
@@ -91,32 +160,24 @@ int main(int argc, char* argv[]) {
         std::fprintf(stderr, "reproduce: note: started %d of %d worker threads (%s); the results do not depend on it\n",
                      run.threads, run.threads + run.threads_refused, run.thread_error.c_str());
       if (run.interrupted) {
-        std::fprintf(stderr, "reproduce: interrupted; summary.json not written\n");
+        std::fprintf(stderr,
+                     "reproduce: interrupted: %zu of %zu configurations finished, kept in %s; summary.json not "
+                     "written\nreproduce: to resume: rerun the same command with --resume\n",
+                     k, plan.size(), kept.c_str());
         return 130;
       }
       const std::string csv = file_name(c.id()) + ".csv";
       rli::write_trials_csv(dir / csv, c, run);
       configurations.push_back(rli::summary_entry(c, run, csv));
       const auto& last = configurations.back();
+      rli::write_json(kept / (file_name(c.id()) + ".json"), {{"entry", last}, {"csv", rli::file_digest(dir / csv)}});
       for (const auto& f : rli::non_finite_figures(last)) non_finite.push_back(c.id() + " " + f);
-      // Only finite numbers are printed; an undefined one is n/a.
-      auto number = [](const nlohmann::json& v, const char* format) {
-        char buffer[64];
-        if (v.is_number() && std::isfinite(v.get<double>())) std::snprintf(buffer, sizeof buffer, format, v.get<double>());
-        else std::snprintf(buffer, sizeof buffer, "%s", "n/a");
-        return std::string(buffer);
-      };
-      std::printf("%-40s trial %3d: cost %10s (se %s)  steps %6s  all in bounds from %s%s\n", c.id().c_str(),
-                  last["report_trial"].get<int>(), number(last["cost"]["mean"], "%.4f").c_str(),
-                  number(last["cost"]["se"], "%.4f").c_str(), number(last["steps"]["mean"], "%.1f").c_str(),
-                  last["first_all_in_bounds_trial"].is_null()
-                      ? "never"
-                      : std::to_string(last["first_all_in_bounds_trial"].get<int>()).c_str(),
-                  last["diverged_replications"].get<int>() > 0 ? "  DIVERGED replications" : "");
-      std::fflush(stdout);
+      print_line(last);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rli::write_json(dir / "summary.json", rli::summary_document(replications, seed, wall, configurations));
+    std::filesystem::remove_all(kept, ec);  // summary.json now holds every configuration
+    if (reused > 0) std::fprintf(stderr, "reproduce: resumed: %d configurations kept from the interrupted run\n", reused);
     rli::report::ReportOptions report_options;
     report_options.render_figures = !no_figures;
     rli::report::write_report(dir, report_options);

@@ -95,6 +95,42 @@ else
   bad "[FIFO summary.json] exit $rc: $(cat fifo.err)"
 fi
 
+# reproduce: an unusable results folder is a usage error; an interrupted run
+# keeps its finished configurations and --resume completes it with the same CSVs.
+reproduce=$(dirname "$main")/reproduce
+: >regular_file_r
+"$reproduce" --quick --no-figures --results regular_file_r/sub >rq.out 2>rq.err
+rc=$?
+[[ $rc -eq 2 ]] && grep -q "^reproduce: error: results = regular_file_r/sub: cannot create the folder" rq.err &&
+  ok "[reproduce --results under a file] $(cat rq.err)" || bad "[reproduce --results under a file] exit $rc: $(cat rq.err)"
+quick=(--quick --no-figures --replications 12 --threads 1)
+"$reproduce" "${quick[@]}" --results RQ >/dev/null 2>&1 || bad "[reproduce] reference run failed"
+"$reproduce" "${quick[@]}" --results RI >ri.out 2>ri.err &
+pid=$!
+for _ in $(seq 1 500); do
+  [[ $(find RI/finished -name '*.json' 2>/dev/null | wc -l) -ge 2 ]] && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.01
+done
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+kept=$(find RI/finished -name '*.json' | wc -l)
+if [[ $rc -eq 130 && ! -e RI/summary.json ]] && grep -q "^reproduce: to resume: rerun the same command with --resume$" ri.err; then
+  "$reproduce" "${quick[@]}" --results RI --resume >ri.out 2>ri.err
+  rc=$?
+  same=1
+  for f in RQ/*.csv; do cmp -s "$f" "RI/$(basename "$f")" || same=0; done
+  if [[ $rc -eq 0 && $same -eq 1 && -f RI/summary.json && ! -e RI/finished ]] &&
+    grep -q "^reproduce: resumed: $kept configurations kept from the interrupted run$" ri.err; then
+    ok "[reproduce --resume] $kept configurations kept, every CSV identical to an uninterrupted run's"
+  else
+    bad "[reproduce --resume] exit $rc, same CSVs $same: $(tail -2 ri.err)"
+  fi
+else
+  bad "[reproduce interrupted] exit $rc: $(tail -2 ri.err)"
+fi
+
 # Ctrl-C in a long trial: said at once; a second Ctrl-C stops within a second.
 "$main" --replications 1 --trials 1 --max_steps 100000000 --double_integrator.p_bound 1e300 \
   --double_integrator.v_bound 1e300 -o long >long.out 2>long.err &
