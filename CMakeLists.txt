@@ -72,7 +72,7 @@ function(rli_library)
   cmake_parse_arguments(L "" "NAME;EXPORT_NAME" "SOURCES" ${ARGN})
   add_library(${L_NAME} STATIC ${L_SOURCES})
   add_library(rli::${L_EXPORT_NAME} ALIAS ${L_NAME})
-  set_target_properties(${L_NAME} PROPERTIES EXPORT_NAME ${L_EXPORT_NAME} POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(${L_NAME} PROPERTIES EXPORT_NAME ${L_EXPORT_NAME})
   target_compile_features(${L_NAME} PUBLIC cxx_std_20)
   target_include_directories(${L_NAME} PUBLIC $<BUILD_INTERFACE:${RLI_INCLUDE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
