@@ -136,6 +136,8 @@ printf '\xef\xbb\xbftrials = 0\n' >bom.ini
 expect 2 "trials = 0 is not accepted; accepted: 1 to 100000000 $R" --config bom.ini
 printf 'trials = 1\0x\n' >nul.ini
 expect 2 "config file 'nul.ini', line 1: the control character 0x00 is not accepted; accepted: text $R" --config nul.ini
+# a control character in a value is shown escaped: the message stays one line
+expect 2 "skew_normalisation = ra\\\\x0aw is not accepted; accepted: range, raw $R" --skew_normalisation $'ra\nw'
 # --save-agent: checked before the run (not after it, with the agents lost)
 expect 2 "save-agent = a_folder.ini is a folder; accepted: a file in a folder that can be created and written $R" \
   --save-agent a_folder.ini

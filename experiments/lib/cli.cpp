@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <csignal>
 #include <exception>
 #include <sstream>
@@ -12,6 +13,27 @@ namespace po = boost::program_options;
 
 namespace rli::cli {
 
+namespace {
+
+// An error is one line: a newline or other control byte from a value in the
+// message (a path, an option) is shown as \xNN.
+std::string one_line(const char* text) {
+  std::string out;
+  for (const char* p = text; *p != '\0'; ++p) {
+    const auto u = static_cast<unsigned char>(*p);
+    if (u < 0x20 || u == 0x7f) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\x%02x", u);
+      out += buffer;
+    } else {
+      out += *p;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 int guarded_main(const std::string& name, const std::function<int()>& body) {
   // A closed standard output (`... | head`) must not kill the program with
   // SIGPIPE and hide its exit status; the results are in files anyway.
@@ -19,16 +41,16 @@ int guarded_main(const std::string& name, const std::function<int()>& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    std::cerr << name << ": error: " << e.what() << " (see --help)\n";
+    std::cerr << name << ": error: " << one_line(e.what()) << " (see --help)\n";
     return 2;
   } catch (const po::error& e) {
-    std::cerr << name << ": error: " << e.what() << " (see --help)\n";
+    std::cerr << name << ": error: " << one_line(e.what()) << " (see --help)\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << name << ": error: " << e.what() << "\n";
+    std::cerr << name << ": error: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << name << ": error: " << e.what() << "\n";
+    std::cerr << name << ": error: " << one_line(e.what()) << "\n";
     return 1;
   }
 }
