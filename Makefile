@@ -3,7 +3,7 @@
 #   make check      build and run every test
 #   make run        the main job: reproduce the paper's tables and figures into results/
 #   make bench      the benchmark suite
-#   make check-sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)
+#   make check-sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/, warnings as errors)
 #   make install PREFIX=P   install the libraries, headers and the rli CMake package into P
 #   make doc        the API documentation (Doxygen) into build-doc/html/; fails on any doxygen warning
 #   make clean      remove the build folders
@@ -34,7 +34,7 @@ bench: all
 	$(BUILD)/experiments/bench/bench --output $(RESULTS)/bench.json
 
 check-sanitize: deps
-	@test -f build-sanitize/CMakeCache.txt || cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRLI_SANITIZE=ON
+	@test -f build-sanitize/CMakeCache.txt || cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRLI_SANITIZE=ON -DRLI_WERROR=ON
 	cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j$(JOBS) -LE slow
 
@@ -46,4 +46,4 @@ doc:
 	@sh test/check_docs.sh build-doc
 
 clean:
-	rm -rf $(BUILD) build-sanitize
+	rm -rf $(BUILD) build-sanitize build-doc

@@ -96,8 +96,10 @@ void ExperimentConfig::validate() const {
     }
   };
   check("sarsa", [&] { sarsa.validate(); });
-  for (const auto& [name, s] : environments.items()) check(name, [&] { s->validate(); });
-  for (const auto& [name, s] : approximators.items()) check(approximator_type(name).section, [&] { s->validate(); });
+  // (no structured bindings in the lambdas: clang 14, the fuzzers' compiler, cannot capture them)
+  for (const auto& item : environments.items()) check(item.first, [&] { item.second->validate(); });
+  for (const auto& item : approximators.items())
+    check(approximator_type(item.first).section, [&] { item.second->validate(); });
 }
 
 namespace {
