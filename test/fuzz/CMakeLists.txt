@@ -15,3 +15,7 @@ target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,address,undefined)
 add_executable(fuzz_agent_file fuzz_agent_file.cpp)
 target_link_libraries(fuzz_agent_file PRIVATE rli::experiments rli_build_options)
 target_link_options(fuzz_agent_file PRIVATE -fsanitize=fuzzer,address,undefined)
+
+add_executable(fuzz_checkpoint fuzz_checkpoint.cpp)
+target_link_libraries(fuzz_checkpoint PRIVATE rli::experiments rli_build_options)
+target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (std::size_t r = 0; r < blocks.size(); ++r) {
         auto agent = rli::make_agent(c, r);
         std::istringstream in(blocks[r]);
-        agent.load(in);
+        agent->load(in);
       }
     } catch (const std::runtime_error&) {
     }
