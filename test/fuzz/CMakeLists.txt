@@ -19,3 +19,7 @@ target_link_options(fuzz_agent_file PRIVATE -fsanitize=fuzzer,address,undefined)
 add_executable(fuzz_checkpoint fuzz_checkpoint.cpp)
 target_link_libraries(fuzz_checkpoint PRIVATE rli::experiments rli_build_options)
 target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer,address,undefined)
+
+add_executable(fuzz_command_line fuzz_command_line.cpp)
+target_link_libraries(fuzz_command_line PRIVATE rli::experiments rli_build_options)
+target_link_options(fuzz_command_line PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -20,7 +20,7 @@ if [[ -z $cxx ]]; then
   exit 1
 fi
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(fuzz_config fuzz_agent_file fuzz_checkpoint)
+[[ ${#targets[@]} -gt 0 ]] || targets=(fuzz_config fuzz_agent_file fuzz_checkpoint fuzz_command_line)
 
 # Configured every time (cheap), so a target added since the last run is known.
 if [[ ! -f $build/CMakeCache.txt ]]; then
