@@ -40,14 +40,7 @@ void CaseBasedParameters::validate() const {
   if (max_cases < 1 || max_cases > limit) bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(limit));
 }
 
-CaseBasedParameters CaseBasedParameters::paper_text() {
-  CaseBasedParameters p;
-  p.kernel = KernelForm::exp_d2_tau2;
-  p.threshold = ThresholdMode::distance;
-  p.scaling = DistanceScaling::raw;
-  p.wrap_periodic = false;
-  return p;
-}
+CaseBasedParameters CaseBasedParameters::paper_text() { return text_reading(CaseBasedParameters{}); }
 
 CaseBased::CaseBased(CaseBasedParameters parameters, const StateActionSpace& space)
     : CaseBased(std::move(parameters), space.skewed_ranges(), space.state_size(), space.skewed_candidates(),

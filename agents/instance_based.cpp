@@ -29,14 +29,7 @@ void InstanceBasedParameters::validate() const {
     bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(kMaxCasesLimit));
 }
 
-InstanceBasedParameters InstanceBasedParameters::paper_text() {
-  InstanceBasedParameters p;
-  p.kernel = KernelForm::exp_d2_tau2;
-  p.threshold = ThresholdMode::distance;
-  p.scaling = DistanceScaling::raw;
-  p.wrap_periodic = false;
-  return p;
-}
+InstanceBasedParameters InstanceBasedParameters::paper_text() { return text_reading(InstanceBasedParameters{}); }
 
 InstanceBased::InstanceBased(InstanceBasedParameters parameters, const StateActionSpace& space)
     : InstanceBased(std::move(parameters), space.skewed_ranges(), space.state_size(), space.skewed_candidates()) {}

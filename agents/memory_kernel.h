@@ -58,6 +58,18 @@ inline std::string to_string(CaseAddition a) { return a == CaseAddition::before 
 /// The enumerator's name, as the experiments' options and reports write it.
 inline std::string to_string(NeighbourSearch n) { return n == NeighbourSearch::grid ? "grid" : "brute"; }
 
+/// Section 3.3.3 read literally, for either parameter struct: the kernel
+/// exp(-d^2/tau^2), tau_d and tau_k compared with d, distances on the raw
+/// variables, no wrapping (the `paper_text()` presets).
+template <class MemoryParameters>
+MemoryParameters text_reading(MemoryParameters p) {
+  p.kernel = KernelForm::exp_d2_tau2;
+  p.threshold = ThresholdMode::distance;
+  p.scaling = DistanceScaling::raw;
+  p.wrap_periodic = false;
+  return p;
+}
+
 /// A case found near a query: its index and squared distance.
 struct Neighbour {
   /// The case's index in the memory.
