@@ -20,7 +20,12 @@ rli_library(NAME rli_experiments EXPORT_NAME experiments SOURCES
   lib/progress.cpp lib/progress.h
   lib/registry.cpp lib/registry.h
   lib/results_io.cpp lib/results_io.h
-  lib/runner.cpp lib/runner.h)
+  lib/runner.cpp lib/runner.h
+  lib/sweep_figures.cpp lib/sweep_figures.h
+  lib/sweep_grid.cpp lib/sweep_grid.h
+  lib/sweep_journal.cpp lib/sweep_journal.h
+  lib/sweep_main.cpp lib/sweep_main.h
+  lib/sweep_scheduler.cpp lib/sweep_scheduler.h)
 target_link_libraries(rli_experiments PUBLIC rli::agents rli::environments rli::rlinterface rli::report
   Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
 # Where the paper's INI files are: this source tree, else the installed copy
@@ -42,5 +47,20 @@ foreach(main experiment lqr double_integrator_cmac pendulum_cmac double_integrat
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE rli::experiments rli_build_options)
 endforeach()
+
+# The sweep: MPI is optional and linked into this program only (never into
+# rli::experiments or the package); without it the sweep runs on threads.
+option(RLI_WITH_MPI "Build the sweep with MPI when an MPI library is found" ON)
+add_executable(sweep sweep.cpp)
+target_link_libraries(sweep PRIVATE rli::experiments rli_build_options)
+if(RLI_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_sources(sweep PRIVATE lib/sweep_mpi.cpp lib/sweep_mpi.h)
+  target_link_libraries(sweep PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sweep PRIVATE RLI_HAVE_MPI)
+endif()
 
 add_subdirectory(bench)

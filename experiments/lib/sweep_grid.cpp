@@ -1,0 +1,89 @@
+#include "experiments/lib/sweep_grid.h"
+
+#include <algorithm>
+
+#include "experiments/lib/cli.h"
+
+namespace rli::sweep {
+
+namespace {
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t end = text.find(separator, start);
+    items.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return items;
+    start = end + 1;
+  }
+}
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+Axis parse_axis(const std::string& argument) {
+  const std::string accepted = "; accepted: KEY=V1,V2,... (values separated by '|' when they hold commas)";
+  const auto equals = argument.find('=');
+  if (equals == std::string::npos)
+    throw cli::UsageError("--grid " + argument + ": no '='" + accepted);
+  Axis axis;
+  axis.key = trim(argument.substr(0, equals));
+  if (axis.key.rfind("--", 0) == 0) axis.key.erase(0, 2);  // --grid --sarsa.alpha=... means the same
+  if (axis.key.empty()) throw cli::UsageError("--grid " + argument + ": no option name before '='" + accepted);
+  const std::string list = argument.substr(equals + 1);
+  const char separator = list.find('|') != std::string::npos ? '|' : ',';
+  for (const auto& item : split(list, separator)) {
+    const std::string value = trim(item);
+    if (value.empty()) throw cli::UsageError("--grid " + argument + ": an empty value" + accepted);
+    if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
+      throw cli::UsageError("--grid " + argument + ": the value '" + value + "' appears twice" + accepted +
+                            ", each value once");
+    axis.values.push_back(value);
+  }
+  return axis;
+}
+
+std::size_t grid_size(const std::vector<Axis>& axes) {
+  std::size_t n = 1;
+  for (const auto& a : axes) {
+    if (a.values.empty()) throw cli::UsageError("--grid " + a.key + ": no values");
+    if (n > max_configurations / a.values.size())
+      throw cli::UsageError("--grid: the grid holds more than " + std::to_string(max_configurations) +
+                            " configurations; accepted: at most " + std::to_string(max_configurations));
+    n *= a.values.size();
+  }
+  return n;
+}
+
+std::vector<std::vector<std::size_t>> expand_grid(const std::vector<Axis>& axes) {
+  const std::size_t n = grid_size(axes);
+  std::vector<std::vector<std::size_t>> points;
+  points.reserve(n);
+  std::vector<std::size_t> index(axes.size(), 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    points.push_back(index);
+    // Odometer: the last axis turns fastest.
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      if (++index[a] < axes[a].values.size()) break;
+      index[a] = 0;
+    }
+  }
+  return points;
+}
+
+std::vector<Job> expand_jobs(std::size_t configurations, int replications) {
+  std::vector<Job> jobs;
+  if (replications <= 0) return jobs;
+  jobs.reserve(configurations * static_cast<std::size_t>(replications));
+  for (std::size_t k = 0; k < configurations; ++k)
+    for (int r = 0; r < replications; ++r) jobs.push_back({static_cast<int>(k), r});
+  return jobs;
+}
+
+}  // namespace rli::sweep
