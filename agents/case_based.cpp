@@ -2,6 +2,7 @@
 
 #include "agents/learned_state.h"
 #include "agents/state_action_space.h"
+#include "rlinterface/format_number.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -29,13 +30,13 @@ std::string to_string(ActionTrace a) { return a == ActionTrace::printed ? "print
 std::string to_string(ActionSpacing a) { return a == ActionSpacing::skewed ? "skewed" : "raw"; }
 
 void CaseBasedParameters::validate() const {
-  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", std::to_string(tau_d), "tau_d > 0");
-  if (!(tau_kx > 0.0) || !std::isfinite(tau_kx)) bad("tau_kx", std::to_string(tau_kx), "tau_kx > 0");
-  if (!(tau_ku > 0.0) || !std::isfinite(tau_ku)) bad("tau_ku", std::to_string(tau_ku), "tau_ku > 0");
-  if (!(rho >= 0.0 && rho <= 1.0)) bad("rho", std::to_string(rho), "[0, 1]");
+  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", format_number(tau_d), "tau_d > 0");
+  if (!(tau_kx > 0.0) || !std::isfinite(tau_kx)) bad("tau_kx", format_number(tau_kx), "tau_kx > 0");
+  if (!(tau_ku > 0.0) || !std::isfinite(tau_ku)) bad("tau_ku", format_number(tau_ku), "tau_ku > 0");
+  if (!(rho >= 0.0 && rho <= 1.0)) bad("rho", format_number(rho), "[0, 1]");
   if (actions < 1 || actions > kMaxActions) bad("actions", std::to_string(actions), "1 to " + std::to_string(kMaxActions));
   for (double m : metric)
-    if (!std::isfinite(m)) bad("metric", std::to_string(m), "finite numbers");
+    if (!std::isfinite(m)) bad("metric", format_number(m), "finite numbers");
   const std::size_t limit = std::min<std::size_t>(kMaxCasesLimit, 0xFFFFFFFEu / static_cast<std::size_t>(actions + 1));
   if (max_cases < 1 || max_cases > limit) bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(limit));
 }

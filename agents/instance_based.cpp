@@ -2,6 +2,7 @@
 
 #include "agents/learned_state.h"
 #include "agents/state_action_space.h"
+#include "rlinterface/format_number.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,8 +24,8 @@ constexpr std::size_t kMaxCasesLimit = 100000000;
 }  // namespace
 
 void InstanceBasedParameters::validate() const {
-  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", std::to_string(tau_d), "tau_d > 0");
-  if (!(tau_k > 0.0) || !std::isfinite(tau_k)) bad("tau_k", std::to_string(tau_k), "tau_k > 0");
+  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", format_number(tau_d), "tau_d > 0");
+  if (!(tau_k > 0.0) || !std::isfinite(tau_k)) bad("tau_k", format_number(tau_k), "tau_k > 0");
   if (max_cases < 1 || max_cases > kMaxCasesLimit)
     bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(kMaxCasesLimit));
 }

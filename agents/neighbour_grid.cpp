@@ -1,6 +1,7 @@
 #include "agents/neighbour_grid.h"
 
 #include "agents/mix64.h"
+#include "rlinterface/format_number.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -20,7 +21,7 @@ constexpr std::size_t kInitialCapacity = 64;       // hash slots, a power of two
 
 NeighbourGrid::NeighbourGrid(double radius, std::vector<GridAxis> axes) : radius_(radius) {
   if (!(radius > 0.0) || !std::isfinite(radius))
-    throw std::invalid_argument("neighbour grid: the search radius must be > 0 (got " + std::to_string(radius) + ")");
+    throw std::invalid_argument("neighbour grid: the search radius must be > 0 (got " + format_number(radius) + ")");
   if (axes.empty() || axes.size() > kMaxDimensions)
     throw std::invalid_argument("neighbour grid: 1 to " + std::to_string(kMaxDimensions) + " dimensions");
   const double width = radius * kWidthMargin;

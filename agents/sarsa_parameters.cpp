@@ -3,12 +3,13 @@
 #include <string>
 
 #include "agents/sarsa_agent.h"
+#include "rlinterface/format_number.h"
 
 namespace rli {
 
 void SarsaParameters::validate() const {
   auto bad = [](const std::string& name, double v, const std::string& range) {
-    throw std::invalid_argument(name + " = " + std::to_string(v) + " is out of range; accepted: " + range);
+    throw std::invalid_argument(name + " = " + format_number(v) + " is out of range; accepted: " + range);
   };
   if (!(alpha > 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, "alpha > 0");
   if (!(gamma >= 0.0 && gamma <= 1.0)) bad("gamma", gamma, "[0, 1]");

@@ -1,4 +1,5 @@
 #include "agents/skewing.h"
+#include "rlinterface/format_number.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -10,7 +11,7 @@ SkewingFunction SkewingFunction::identity() { return {}; }
 
 SkewingFunction SkewingFunction::root(double k, const VariableRange& range, Normalisation normalisation) {
   if (!(k > 0.0) || !std::isfinite(k))
-    throw std::invalid_argument("skewing exponent k must be > 0 (got " + std::to_string(k) + ")");
+    throw std::invalid_argument("skewing exponent k must be > 0 (got " + format_number(k) + ")");
   if (!(range.lo < range.hi)) throw std::invalid_argument("skewing: range of '" + range.name + "' is empty");
   SkewingFunction s;
   if (k == 1.0) return s;

@@ -6,24 +6,25 @@
 #include <string>
 #include <utility>
 
+#include "rlinterface/format_number.h"
+
 namespace rli {
 
 void DoubleIntegratorParameters::validate() const {
   // Every value finite: an infinite bound or step would pass as a result
   // (a CMAC of one tile, an infinite cost) instead of being refused here.
-  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  auto finite = [&](const char* name, double v) {
-    if (!std::isfinite(v)) fail(std::string(name) + " must be finite");
+  auto bad = [](const char* name, double v, const std::string& accepted) {
+    throw std::invalid_argument(std::string(name) + " = " + format_number(v) + " is out of range; accepted: " + accepted);
   };
   for (const auto& [name, v] : {std::pair{"dt", dt}, {"a_min", a_min}, {"a_max", a_max}, {"p_bound", p_bound},
                                 {"v_bound", v_bound}, {"failure_penalty", failure_penalty}, {"p0", p0}, {"v0", v0}})
-    finite(name, v);
-  if (!(dt > 0.0)) fail("dt must be > 0");
-  if (substeps < 1 || substeps > 1000000) fail("substeps must be in 1 to 1000000");
-  if (!(a_min < a_max)) fail("a_min must be < a_max");
-  if (!(p_bound > 0.0)) fail("p_bound must be > 0");
-  if (!(v_bound > 0.0)) fail("v_bound must be > 0");
-  if (!(failure_penalty >= 0.0)) fail("failure_penalty must be >= 0");
+    if (!std::isfinite(v)) bad(name, v, "a finite number");
+  if (!(dt > 0.0)) bad("dt", dt, "> 0");
+  if (substeps < 1 || substeps > 1000000) bad("substeps", substeps, "1 to 1000000");
+  if (!(a_min < a_max)) bad("a_min", a_min, "< a_max = " + format_number(a_max));
+  if (!(p_bound > 0.0)) bad("p_bound", p_bound, "> 0");
+  if (!(v_bound > 0.0)) bad("v_bound", v_bound, "> 0");
+  if (!(failure_penalty >= 0.0)) bad("failure_penalty", failure_penalty, ">= 0");
 }
 
 DoubleIntegrator::DoubleIntegrator(DoubleIntegratorParameters parameters) : parameters_(parameters) {

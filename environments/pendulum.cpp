@@ -7,24 +7,28 @@
 #include <string>
 #include <utility>
 
+#include "rlinterface/format_number.h"
+
 namespace rli {
 
 void PendulumParameters::validate() const {
   // Every value finite (see DoubleIntegratorParameters::validate).
-  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  auto bad = [](const char* name, double v, const std::string& accepted) {
+    throw std::invalid_argument(std::string(name) + " = " + format_number(v) + " is out of range; accepted: " + accepted);
+  };
   for (const auto& [name, v] :
        {std::pair{"dt", dt}, {"theta0", theta0}, {"omega0", omega0}, {"alpha_min", alpha_min}, {"alpha_max", alpha_max},
         {"mass", mass}, {"length", length}, {"gravity", gravity}, {"omega_bound", omega_bound},
         {"failure_penalty", failure_penalty}})
-    if (!std::isfinite(v)) fail(std::string(name) + " must be finite");
-  if (!(dt > 0.0)) fail("dt must be > 0");
-  if (substeps < 1 || substeps > 1000000) fail("substeps must be in 1 to 1000000");
-  if (!(alpha_min < alpha_max)) fail("alpha_min must be < alpha_max");
-  if (!(mass > 0.0)) fail("mass must be > 0");
-  if (!(length > 0.0)) fail("length must be > 0");
-  if (!(gravity >= 0.0)) fail("gravity must be >= 0");
-  if (!(omega_bound > 0.0)) fail("omega_bound must be > 0");
-  if (!(failure_penalty >= 0.0)) fail("failure_penalty must be >= 0");
+    if (!std::isfinite(v)) bad(name, v, "a finite number");
+  if (!(dt > 0.0)) bad("dt", dt, "> 0");
+  if (substeps < 1 || substeps > 1000000) bad("substeps", substeps, "1 to 1000000");
+  if (!(alpha_min < alpha_max)) bad("alpha_min", alpha_min, "< alpha_max = " + format_number(alpha_max));
+  if (!(mass > 0.0)) bad("mass", mass, "> 0");
+  if (!(length > 0.0)) bad("length", length, "> 0");
+  if (!(gravity >= 0.0)) bad("gravity", gravity, ">= 0");
+  if (!(omega_bound > 0.0)) bad("omega_bound", omega_bound, "> 0");
+  if (!(failure_penalty >= 0.0)) bad("failure_penalty", failure_penalty, ">= 0");
 }
 
 Pendulum::Pendulum(PendulumParameters parameters) : parameters_(parameters) { parameters_.validate(); }

@@ -25,7 +25,8 @@ rli_library(NAME rli_experiments EXPORT_NAME experiments SOURCES
   lib/sweep_grid.cpp lib/sweep_grid.h
   lib/sweep_journal.cpp lib/sweep_journal.h
   lib/sweep_main.cpp lib/sweep_main.h
-  lib/sweep_scheduler.cpp lib/sweep_scheduler.h)
+  lib/sweep_scheduler.cpp lib/sweep_scheduler.h
+  lib/text.cpp lib/text.h)
 target_link_libraries(rli_experiments PUBLIC rli::agents rli::environments rli::rlinterface rli::report
   Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
 # Where the paper's INI files are: this source tree, else the installed copy

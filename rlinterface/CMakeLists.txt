@@ -5,6 +5,7 @@ rli_library(NAME rli_rlinterface EXPORT_NAME rlinterface SOURCES
   agent.h
   environment.h
   environment_description.cpp environment_description.h
+  format_number.h
   random.h
   real_vector.h
   sensation.h

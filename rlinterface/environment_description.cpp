@@ -5,6 +5,7 @@
 #include <string>
 
 #include "rlinterface/real_vector.h"
+#include "rlinterface/format_number.h"
 
 namespace rli {
 
@@ -20,7 +21,7 @@ void check(const std::vector<VariableRange>& variables, const char* kind) {
     if (v.name.empty()) throw std::invalid_argument("environment description: " + which + " has no name");
     if (!std::isfinite(v.lo) || !std::isfinite(v.hi) || !(v.lo < v.hi))
       throw std::invalid_argument("environment description: " + which + " '" + v.name +
-                                  "' has the range [" + std::to_string(v.lo) + ", " + std::to_string(v.hi) +
+                                  "' has the range [" + format_number(v.lo) + ", " + format_number(v.hi) +
                                   "]; accepted: finite lo < hi");
   }
 }

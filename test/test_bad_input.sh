@@ -47,15 +47,15 @@ R="\(see --help\)$"
 # unknown option
 expect 2 "unrecognised option '--bogus' $R" --bogus 1
 # SARSA parameters
-expect 2 "sarsa.alpha = 0.000000 is out of range; accepted: alpha > 0 $R" --sarsa.alpha 0
-expect 2 "sarsa.alpha = -1.000000 is out of range; accepted: alpha > 0 $R" --sarsa.alpha -1
+expect 2 "sarsa.alpha = 0 is out of range; accepted: alpha > 0 $R" --sarsa.alpha 0
+expect 2 "sarsa.alpha = -1 is out of range; accepted: alpha > 0 $R" --sarsa.alpha -1
 expect 2 "sarsa.alpha = nan is out of range; accepted: alpha > 0 $R" --sarsa.alpha nan
-expect 2 "sarsa.gamma = 1.500000 is out of range; accepted: \[0, 1\] $R" --sarsa.gamma 1.5
-expect 2 "sarsa.gamma = -0.100000 is out of range; accepted: \[0, 1\] $R" --sarsa.gamma -0.1
-expect 2 "sarsa.lambda = -0.100000 is out of range; accepted: \[0, 1\] $R" --sarsa.lambda -0.1
-expect 2 "sarsa.lambda = 2.000000 is out of range; accepted: \[0, 1\] $R" --sarsa.lambda 2
-expect 2 "sarsa.epsilon = 2.000000 is out of range; accepted: \[0, 1\] $R" --sarsa.epsilon 2
-expect 2 "sarsa.epsilon = -1.000000 is out of range; accepted: \[0, 1\] $R" --sarsa.epsilon -1
+expect 2 "sarsa.gamma = 1.5 is out of range; accepted: \[0, 1\] $R" --sarsa.gamma 1.5
+expect 2 "sarsa.gamma = -0.1 is out of range; accepted: \[0, 1\] $R" --sarsa.gamma -0.1
+expect 2 "sarsa.lambda = -0.1 is out of range; accepted: \[0, 1\] $R" --sarsa.lambda -0.1
+expect 2 "sarsa.lambda = 2 is out of range; accepted: \[0, 1\] $R" --sarsa.lambda 2
+expect 2 "sarsa.epsilon = 2 is out of range; accepted: \[0, 1\] $R" --sarsa.epsilon 2
+expect 2 "sarsa.epsilon = -1 is out of range; accepted: \[0, 1\] $R" --sarsa.epsilon -1
 # counts
 expect 2 "replications = 0 is not accepted; accepted: 1 to 1000000 $R" --replications 0
 expect 2 "replications = -1 is not accepted; accepted: 1 to 1000000 $R" --replications -1
@@ -68,9 +68,10 @@ expect 2 "cmac.intervals = -1 is not accepted; accepted: 1 to 100000 $R" --cmac.
 expect 2 "max_steps = 0 is not accepted; accepted: 1 to 100000000 $R" --max_steps 0
 expect 2 "the argument \('99999999999'\) for option '--trials' is invalid $R" --trials 99999999999
 # environment
-expect 2 "double_integrator.a_min must be < a_max $R" --double_integrator.a_min 1 --double_integrator.a_max 1
-expect 2 "double_integrator.a_min must be < a_max $R" --double_integrator.a_min 2 --double_integrator.a_max -2
-expect 2 "double_integrator.dt must be > 0 $R" --double_integrator.dt 0
+expect 2 "double_integrator.a_min = 1 is out of range; accepted: < a_max = 1 $R" --double_integrator.a_min 1 --double_integrator.a_max 1
+expect 2 "double_integrator.a_min = 2 is out of range; accepted: < a_max = -2 $R" --double_integrator.a_min 2 --double_integrator.a_max -2
+expect 2 "double_integrator.dt = 0 is out of range; accepted: > 0 $R" --double_integrator.dt 0
+expect 2 "double_integrator.failure_penalty = -0.25 is out of range; accepted: >= 0 $R" --double_integrator.failure_penalty -0.25
 # skewing exponents (checked when the agent is built: still before any output)
 expect 2 "skew_exponents: '0' is not accepted; accepted: numbers > 0, comma-separated $R" \
   --skewing nonuniform --skew_exponents 3,0,2

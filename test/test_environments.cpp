@@ -241,6 +241,6 @@ BOOST_AUTO_TEST_CASE(parameters_are_validated) {
     p.validate();
     BOOST_ERROR("an infinite mass was accepted");
   } catch (const std::invalid_argument& e) {
-    BOOST_TEST(std::string(e.what()) == "mass must be finite");
+    BOOST_TEST(std::string(e.what()) == "mass = inf is out of range; accepted: a finite number");
   }
 }

@@ -33,6 +33,7 @@
 #include "experiments/lib/paper_configurations.h"
 #include "experiments/lib/factory.h"
 #include "experiments/lib/runner.h"
+#include "experiments/lib/text.h"
 
 #ifndef RLI_BENCH_COMMIT
 #define RLI_BENCH_COMMIT "unknown"
@@ -89,17 +90,11 @@ const char* kHelp =
     "  --replications N       replications of the reproduction (default 36)\n";
 
 int parse_int(const std::string& option, const std::string& text, int lo, int hi) {
-  std::size_t used = 0;
-  long v = 0;
-  try {
-    v = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || v < lo || v > hi)
+  const auto v = rli::text::parse_integer(text, lo, hi);
+  if (!v)
     throw UsageError(option + " = '" + text + "' is not accepted; accepted: an integer in [" + std::to_string(lo) +
                      ", " + std::to_string(hi) + "]");
-  return static_cast<int>(v);
+  return static_cast<int>(*v);
 }
 
 // Returns false when --help was printed.

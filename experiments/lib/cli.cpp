@@ -93,35 +93,6 @@ std::size_t invalid_utf8_offset(const std::string& text) {
   return std::string::npos;
 }
 
-bool parse_number_list(const std::string& text, std::vector<double>& out, std::string& bad_item) {
-  out.clear();
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && item[used] == ' ') ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(v)) {
-      bad_item = item;
-      return false;
-    }
-    out.push_back(v);
-  }
-  return true;
-}
-
-std::string format_number(double v) {
-  std::ostringstream o;
-  o.precision(15);
-  o << v;
-  return o.str();
-}
-
 void reject_positional(const po::parsed_options& parsed) {
   for (const auto& o : parsed.options)
     if (o.position_key >= 0 || o.string_key.empty())

@@ -5,7 +5,10 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+#include "rlinterface/format_number.h"
 
 // Declared here, defined by <boost/program_options.hpp> where it is used.
 namespace boost::program_options {
@@ -47,18 +50,14 @@ void reject_positional(const boost::program_options::basic_parsed_options<char>&
 // The offset of the first byte that is not part of valid UTF-8, or npos.
 std::size_t invalid_utf8_offset(const std::string& text);
 
-// Parses "a,b,c" into finite numbers (spaces after a number allowed).
-// Returns false, with the offending item in bad_item, on a malformed one.
-bool parse_number_list(const std::string& text, std::vector<double>& out, std::string& bad_item);
-
-// A number as a user would write it back (0.06, not 0.059999...).
-std::string format_number(double v);
-
 template <class T>
 void require_range(const std::string& option, T value, T lo, T hi) {
+  const auto show = [](T v) {
+    if constexpr (std::is_floating_point_v<T>) return format_number(v);
+    else return std::to_string(v);
+  };
   if (!(value >= lo && value <= hi))
-    throw UsageError(option + " = " + std::to_string(value) + " is out of range; accepted: [" + std::to_string(lo) +
-                     ", " + std::to_string(hi) + "]");
+    throw UsageError(option + " = " + show(value) + " is out of range; accepted: [" + show(lo) + ", " + show(hi) + "]");
 }
 
 }  // namespace rli::cli

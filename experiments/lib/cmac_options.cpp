@@ -1,35 +1,20 @@
 #include "experiments/lib/cmac_options.h"
 
-#include <sstream>
+#include <algorithm>
 #include <stdexcept>
+
+#include "experiments/lib/text.h"
 
 namespace rli {
 
 namespace {
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(s);
-  while (std::getline(in, item, sep)) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    out.push_back(b == std::string::npos ? std::string() : item.substr(b, e - b + 1));
-  }
-  return out;
-}
-
 int parse_positive(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  int v = 0;
-  try {
-    v = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || v < 1)
-    throw std::invalid_argument("cmac.tilings: " + what + " must be a positive integer (got '" + text + "')");
-  return v;
+  const auto v = text::parse_integer(text, 1, 100000);
+  if (!v)
+    throw std::invalid_argument("cmac.tilings: " + what + " = '" + text +
+                                "' is not accepted; accepted: an integer from 1 to 100000");
+  return static_cast<int>(*v);
 }
 
 }  // namespace
@@ -38,14 +23,14 @@ std::vector<TilingGroup> parse_tiling_groups(const std::string& spec, const std:
                                              int intervals) {
   if (intervals < 1) throw std::invalid_argument("cmac.intervals must be >= 1");
   std::vector<TilingGroup> groups;
-  for (const std::string& g : split(spec, ';')) {
+  for (const std::string& g : text::split(spec, ';')) {
     if (g.empty()) continue;
     const auto colon = g.find(':');
     if (colon == std::string::npos)
       throw std::invalid_argument("cmac.tilings: group '" + g + "' must read COUNT:VAR,VAR,...");
     TilingGroup group;
     group.tilings = parse_positive(g.substr(0, colon), "the number of tilings");
-    for (const std::string& v : split(g.substr(colon + 1), ',')) {
+    for (const std::string& v : text::split(g.substr(colon + 1), ',')) {
       std::string name = v;
       int n = intervals;
       if (const auto slash = v.find('/'); slash != std::string::npos) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "experiments/lib/cli.h"
+#include "experiments/lib/text.h"
 
 namespace po = boost::program_options;
 
@@ -108,7 +109,7 @@ namespace {
 std::vector<double> parse_exponents(const std::string& text) {
   std::vector<double> k;
   std::string item;
-  const bool ok = cli::parse_number_list(text, k, item);
+  const bool ok = text::parse_number_list(text, k, item);
   if (ok)
     for (std::size_t i = 0, start = 0; i < k.size(); ++i) {
       const std::size_t end = std::min(text.find(',', start), text.size());

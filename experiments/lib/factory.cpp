@@ -29,7 +29,7 @@ StateActionSpace make_space(const ExperimentConfig& c) {
       std::string text;
       for (double k : c.skew_exponents) {
         text += text.empty() ? "" : ",";
-        text += cli::format_number(k);
+        text += format_number(k);
       }
       throw cli::UsageError("skew_exponents = " + text + " needs " + std::to_string(variables.size()) +
                             " values (one per state variable and the action)");

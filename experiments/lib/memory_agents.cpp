@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 
 #include "experiments/lib/cli.h"
+#include "experiments/lib/text.h"
 
 #include <cmath>
 #include <sstream>
@@ -91,7 +92,7 @@ std::vector<double> parse_metric(const std::string& text) {
   std::vector<double> m;
   if (text.empty() || text == "identity") return m;
   std::string item;
-  if (!cli::parse_number_list(text, m, item))
+  if (!text::parse_number_list(text, m, item))
     throw std::invalid_argument("case.metric: '" + item +
                                 "' is not accepted; accepted: the matrix M row by row as comma-separated numbers "
                                 "(e.g. 1,1,-1.75,1.75), or identity");
@@ -103,17 +104,17 @@ std::string metric_to_string(const std::vector<double>& m) {
   std::string s;
   for (double v : m) {
     if (!s.empty()) s += ',';
-    s += cli::format_number(v);
+    s += format_number(v);
   }
   return s;
 }
 
 void add_instance_based_options(po::options_description& options, InstanceBasedParameters& p) {
   options.add_options()
-      ("instance.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, cli::format_number(p.tau_d)),
+      ("instance.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, format_number(p.tau_d)),
        "density threshold: a case is added at the visited state-action point when its nearest case is farther "
        "than tau_d (> 0; Table 2: 0.06)")
-      ("instance.tau_k", po::value(&p.tau_k)->default_value(p.tau_k, cli::format_number(p.tau_k)),
+      ("instance.tau_k", po::value(&p.tau_k)->default_value(p.tau_k, format_number(p.tau_k)),
        "smoothing parameter: the cases within tau_k are the neighbours (eq. 13) and tau_k is the kernel's width "
        "(> 0; Table 2: 0.06)")
       ("instance.kernel", choice(p.kernel, parse_kernel_form, [](KernelForm k) { return to_string(k); }, "instance.kernel"),
@@ -142,15 +143,15 @@ void add_instance_based_options(po::options_description& options, InstanceBasedP
 
 void add_case_based_options(po::options_description& options, CaseBasedParameters& p) {
   options.add_options()
-      ("case.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, cli::format_number(p.tau_d)),
+      ("case.tau_d", po::value(&p.tau_d)->default_value(p.tau_d, format_number(p.tau_d)),
        "density threshold on the state distance d^x: a case is added when the nearest case's d^x > tau_d "
        "(> 0; Table 3: 0.075; pendulum: 0.05 in the text, 0.06 in Table 5)")
-      ("case.tau_kx", po::value(&p.tau_kx)->default_value(p.tau_kx, cli::format_number(p.tau_kx)),
+      ("case.tau_kx", po::value(&p.tau_kx)->default_value(p.tau_kx, format_number(p.tau_kx)),
        "state smoothing parameter: neighbours d^x <= tau_kx (eq. 17), width of K^x (> 0; Table 3: 0.085; "
        "Table 5: 0.05)")
-      ("case.tau_ku", po::value(&p.tau_ku)->default_value(p.tau_ku, cli::format_number(p.tau_ku)),
+      ("case.tau_ku", po::value(&p.tau_ku)->default_value(p.tau_ku, format_number(p.tau_ku)),
        "action smoothing parameter: width of K^u (> 0; Tables 3, 5: 0.2)")
-      ("case.rho", po::value(&p.rho)->default_value(p.rho, cli::format_number(p.rho)),
+      ("case.rho", po::value(&p.rho)->default_value(p.rho, format_number(p.rho)),
        "blend between a case's state value and its action values, eq. 18 ([0, 1]; Tables 3, 5: 0.6)")
       ("case.actions", po::value(&p.actions)->default_value(p.actions),
        "actions per case (1 to 1000; Tables 3, 5: 6)")

@@ -20,7 +20,7 @@ OptionGroup::~OptionGroup() = default;
 
 void OptionGroup::add(const std::string& key, double& field, const std::string& help, const std::string& shown) {
   description_->add_options()(name(key).c_str(),
-                              po::value(&field)->default_value(field, shown.empty() ? cli::format_number(field) : shown),
+                              po::value(&field)->default_value(field, shown.empty() ? format_number(field) : shown),
                               help.c_str());
 }
 
