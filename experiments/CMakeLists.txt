@@ -14,6 +14,10 @@ rli_library(NAME rli_experiments EXPORT_NAME experiments SOURCES
   lib/factory.cpp lib/factory.h
   lib/interrupt.cpp lib/interrupt.h
   lib/memory_agents.cpp lib/memory_agents.h
+  lib/optimal_baseline.cpp lib/optimal_baseline.h
+  lib/optimal_control.cpp lib/optimal_control.h
+  lib/optimal_results.cpp lib/optimal_results.h
+  lib/state_grid.cpp lib/state_grid.h
   lib/options.cpp lib/options.h
   lib/output_file.cpp lib/output_file.h
   lib/paper_configurations.cpp lib/paper_configurations.h
@@ -44,7 +48,7 @@ add_dependencies(rli_experiments rli_git_commit)
 target_include_directories(rli_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 foreach(main experiment lqr double_integrator_cmac pendulum_cmac double_integrator_instance_based
-    double_integrator_case_based pendulum_case_based pendulum_instance_based reproduce)
+    double_integrator_case_based pendulum_case_based pendulum_instance_based reproduce optimal)
   add_executable(${main} ${main}.cpp)
   target_link_libraries(${main} PRIVATE rli::experiments rli_build_options)
 endforeach()

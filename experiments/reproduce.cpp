@@ -1,8 +1,9 @@
 // reproduce: the main job. Runs every configuration of Tables 6 and 7 (the
 // LQR row; CMAC, instance-based and case-based, uniform and non-uniform, on
-// the double integrator and the pendulum) with 36 replications each, writes
-// the per-trial CSVs and summary.json into the results folder, and renders
-// REPORT.md with the figures (experiments/report).
+// the double integrator and the pendulum) with 36 replications each, and the
+// optimal baseline of each task by dynamic programming (doc/OPTIMAL.md),
+// writes the per-trial CSVs and summary.json into the results folder, and
+// renders REPORT.md with the figures (experiments/report).
 
 #include <boost/program_options.hpp>
 #include <chrono>
@@ -15,6 +16,8 @@
 #include "experiments/lib/cli.h"
 #include "experiments/lib/config.h"
 #include "experiments/lib/interrupt.h"
+#include "experiments/lib/optimal_baseline.h"
+#include "experiments/lib/optimal_results.h"
 #include "experiments/lib/output_file.h"
 #include "experiments/lib/paper_configurations.h"
 #include "experiments/lib/progress.h"
@@ -93,7 +96,9 @@ int main(int argc, char* argv[]) {
       if (quick) overrides.insert(overrides.end(), {"--trials", "10", "--report_trial", "10"});
       plan.push_back(rli::load_paper_configuration(e, overrides));
     }
-    if (plan.empty()) throw rli::cli::UsageError("--only " + only + " matches no configuration");
+    if (plan.empty() && rli::optimal_id("double_integrator").find(only) == std::string::npos &&
+        rli::optimal_id("pendulum").find(only) == std::string::npos)
+      throw rli::cli::UsageError("--only " + only + " matches no configuration");
 
     // Only finite numbers are printed; an undefined one is n/a.
     auto number = [](const nlohmann::json& v, const char* format) {
@@ -174,6 +179,31 @@ int main(int argc, char* argv[]) {
       for (const auto& f : rli::non_finite_figures(last)) non_finite.push_back(c.id() + " " + f);
       print_line(last);
     }
+    // The optimal baseline of each environment's task (dynamic programming,
+    // doc/OPTIMAL.md), with the agents' candidate actions; recomputed on every
+    // run (well under a second each), never resumed.
+    for (const char* environment : {"double_integrator", "pendulum"}) {
+      bool wanted = only.empty() || rli::optimal_id(environment).find(only) != std::string::npos;
+      for (const auto& c : plan) wanted = wanted || c.environment == environment;
+      if (!wanted) continue;
+      rli::OptimalTask task;
+      task.config = rli::load_paper_configuration({environment, "cmac", "uniform"},
+                                                  {"--seed", std::to_string(seed), "--threads", std::to_string(threads)});
+      task.actions = task.config.candidates;
+      rli::default_grid(environment, task.nodes0, task.nodes1);
+      const rli::OptimalResult optimum = rli::compute_optimum(task, rli::resolve_threads(threads));
+      const std::string name = file_name(rli::optimal_id(environment));
+      {
+        rli::OutputFile trajectory(dir / (name + "_trajectory.csv"));
+        rli::write_trajectory_csv(trajectory.stream(), optimum);
+        trajectory.commit();
+      }
+      rli::write_optimal_trials_csv(dir / (name + ".csv"), task, optimum);
+      configurations.push_back(rli::optimal_summary_entry(task, optimum, name + ".csv", name + "_trajectory.csv"));
+      for (const auto& f : rli::non_finite_figures(configurations.back())) non_finite.push_back(rli::optimal_id(environment) + " " + f);
+      print_line(configurations.back());
+    }
+    rli::add_cost_ratios(configurations);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rli::write_json(dir / "summary.json", rli::summary_document(replications, seed, wall, configurations));
     std::filesystem::remove_all(kept, ec);  // summary.json now holds every configuration

@@ -53,6 +53,9 @@ rli_add_test(NAME test_runner SOURCES ${T}/test_runner.cpp LIBS rli::experiments
 rli_add_test(NAME test_agent_file SOURCES ${T}/test_agent_file.cpp LIBS rli::experiments)
 rli_add_test(NAME test_memory_agents SOURCES ${T}/test_memory_agents.cpp LIBS rli::experiments)
 rli_add_test(NAME test_registry SOURCES ${T}/test_registry.cpp LIBS rli::experiments)
+# The dynamic-programming optimum against the Riccati solutions and fixed policies.
+rli_add_test(NAME test_optimal SOURCES ${T}/test_optimal.cpp LIBS rli::experiments)
+rli_add_test(NAME test_sweep_grid SOURCES ${T}/test_sweep_grid.cpp LIBS rli::experiments)
 
 # Fast and naive approximators give bit-identical per-trial results, and the
 # benchmark runs in smoke mode (no timing assertions).

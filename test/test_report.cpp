@@ -306,3 +306,52 @@ BOOST_AUTO_TEST_CASE(report_input_errors) {
   std::ofstream(tmp.path / "summary.json") << summary;
   expect_error(tmp.path, "key \"trials\" has the wrong type");
 }
+
+BOOST_AUTO_TEST_CASE(report_shows_the_optimal_rows_and_reference_lines) {
+  // The fixture plus the two dynamic-programming optima (summary entries as
+  // reproduce writes them, experiments/lib/optimal_results.h) and a ratio.
+  TempDir tmp;
+  write_fixture(tmp.path);
+  write_csv(tmp.path / "di_optimal.csv", 1, 1, [](int, int) { return Row{200, 1.4228, 1}; });
+  write_csv(tmp.path / "pe_optimal.csv", 1, 1, [](int, int) { return Row{200, 39.5, 1}; });
+  std::ofstream(tmp.path / "pe_trajectory.csv") << "time,theta,omega,alpha,cumulative_cost\n0,-3.14159,0,2.875,0\n"
+                                                   "0.2,-3.1,0.3,,1.9\n";
+  std::string summary = read(tmp.path / "summary.json");
+  const auto end = summary.rfind("\n  ]}");
+  BOOST_TEST_REQUIRE(end != std::string::npos);
+  auto optimal = [](const char* environment, const char* csv, double cost, const char* extra) {
+    return std::string(",\n   {\"id\": \"") + environment + "/optimal\", \"environment\": \"" + environment +
+           "\", \"approximator\": \"optimal\", \"skewing\": null, \"replications\": 1, \"trials\": 1, "
+           "\"report_trial\": 1, \"max_steps\": 200, \"cost\": {\"mean\": " + std::to_string(cost) +
+           ", \"sd\": 0, \"se\": 0, \"n\": 1}, \"steps\": {\"mean\": 200, \"sd\": 0, \"se\": 0, \"n\": 1}, "
+           "\"first_all_in_bounds_trial\": 1, \"paper\": null, \"wall_seconds\": 0.3, \"trials_csv\": \"" + csv +
+           "\", \"optimal\": {\"dp_value\": 39.6, \"grid\": \"theta 129 x omega 129\"}" + extra + "}";
+  };
+  summary = summary.substr(0, end) + optimal("double_integrator", "di_optimal.csv", 1.4228, "") +
+            optimal("pendulum", "pe_optimal.csv", 39.5, ", \"trajectory_csv\": \"pe_trajectory.csv\"") + "\n  ]}";
+  const auto ratio = summary.find("\"trials_csv\": \"trials/pe_cb_uniform.csv\"");
+  BOOST_TEST_REQUIRE(ratio != std::string::npos);
+  summary.insert(ratio, "\"cost_ratio_to_optimal\": 2.5316, ");
+  std::ofstream(tmp.path / "summary.json") << summary;
+
+  write_report(tmp.path, options_with_figures(false));
+  const std::string md = read(tmp.path / "REPORT.md");
+  // Table 6: the DP row right after the paper's optimal (LQR) row.
+  BOOST_TEST(contains(md, "(paper se 0; abs. difference 0.0000) |  |\n| double integrator, Optimal (dynamic programming) | "
+                          "(not in paper) | 1.4228 (0.0000) | 0.0000 | (not in paper) | 200.00 (0.00) | 0.00 |  | "
+                          "1 (the optimum) |"));
+  // Table 7 opens with it; a learner shows its ratio.
+  BOOST_TEST(contains(md, "| ours / optimal |\n|---|---|---|---|---|---|---|---|---|\n| pendulum, Optimal (dynamic "
+                          "programming) | (not in paper) | 39.5000 (0.0000) |"));
+  BOOST_TEST(contains(md, "| 0.29 | 2.532 |"));
+  // Not a learner: no warning about its report trial, no learning-curve data.
+  BOOST_TEST(!contains(md, "pendulum/optimal: reported at trial"));
+  BOOST_TEST(!fs::exists(tmp.path / "plot_data/pendulum_optimal.dat"));
+  // The optimum as a reference line on both cost figures, and the trajectory figure.
+  BOOST_TEST(contains(read(tmp.path / "fig17_cost_pendulum.gp"), "reference0 = 39.5"));
+  BOOST_TEST(contains(read(tmp.path / "fig14_cost_double_integrator.gp"), "lqr = 1.4293"));
+  BOOST_TEST(contains(read(tmp.path / "fig14_cost_double_integrator.gp"), "reference1 = 1.4228"));
+  BOOST_TEST(contains(md, "script `fig_optimal_pendulum.gp`"));
+  BOOST_TEST(contains(read(tmp.path / "fig_optimal_pendulum.gp"), "using 1:4 with steps"));
+  BOOST_TEST(!fs::exists(tmp.path / "fig_optimal_double_integrator.gp"));  // no trajectory CSV
+}

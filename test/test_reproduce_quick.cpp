@@ -37,7 +37,8 @@ BOOST_AUTO_TEST_CASE(quick_run_produces_every_output) {
   for (const char* key : {"replications", "seed", "wall_seconds", "configurations"})
     BOOST_TEST(summary.contains(key), key);
   const auto& configs = summary["configurations"];
-  BOOST_TEST(configs.size() == 13u);  // Tables 6 and 7: LQR + 3 approximators x 2 skewings x 2 problems
+  // Tables 6 and 7: LQR + 3 approximators x 2 skewings x 2 problems, and the two optima.
+  BOOST_TEST(configs.size() == 15u);
   for (const auto& c : configs) {
     for (const char* key : {"id", "environment", "approximator", "skewing", "replications", "trials", "report_trial",
                             "cost", "steps", "first_all_in_bounds_trial", "paper", "wall_seconds"})

@@ -7,7 +7,8 @@ rli_library(NAME rli_report EXPORT_NAME report SOURCES
   paper_values.cpp paper_values.h
   report.cpp report.h
   results.cpp results.h
-  statistics.cpp statistics.h)
+  statistics.cpp statistics.h
+  trajectory_figure.cpp trajectory_figure.h)
 target_link_libraries(rli_report PRIVATE nlohmann_json::nlohmann_json Boost::boost)
 
 add_executable(make_report ${CMAKE_CURRENT_SOURCE_DIR}/../make_report.cpp)

@@ -101,7 +101,7 @@ struct Panel {
 
 // The plotting commands (without terminal and output), shared by PNG and SVG.
 std::string figure_body(const FigureSpec& spec, const std::vector<Panel>& panels, int rows, int columns,
-                        double title_fraction, std::optional<double> lqr_cost) {
+                        double title_fraction, const std::vector<ReferenceLine>& references) {
   std::ostringstream body;
   body.precision(10);
   int replications = 0;
@@ -122,7 +122,14 @@ std::string figure_body(const FigureSpec& spec, const std::vector<Panel>& panels
     }
   }
   const bool log_y = spec.cost && positive && highest > kLogRatio * lowest;
-  const bool reference = spec.cost && lqr_cost && std::string(spec.environment) == "double_integrator";
+  std::vector<const ReferenceLine*> lines;
+  if (spec.cost)
+    for (const ReferenceLine& r : references)
+      if (r.environment == spec.environment) lines.push_back(&r);
+  const bool reference = !lines.empty();
+  std::vector<std::string> names;  // gnuplot variables: lqr for the LQR optimum, else reference<i>
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    names.push_back(lines[i]->title.find("LQR") != std::string::npos ? "lqr" : "reference" + std::to_string(i));
 
   body << "set multiplot title \"Figure " << spec.paper_figure << " (ours): " << spec.what << ", "
        << configuration_label(spec.environment) << "\\nmean +-1 standard error over " << replications
@@ -136,7 +143,7 @@ std::string figure_body(const FigureSpec& spec, const std::vector<Panel>& panels
   }
   body << "set grid\n";
   body << (reference ? "set key top right\n" : "unset key\n");
-  if (reference) body << "lqr = " << *lqr_cost << "\n";
+  for (std::size_t i = 0; i < lines.size(); ++i) body << names[i] << " = " << lines[i]->cost << "\n";
   const double width = 1.0 / columns;
   const double height = (1.0 - title_fraction) / rows;
   for (const Panel& p : panels) {
@@ -145,7 +152,9 @@ std::string figure_body(const FigureSpec& spec, const std::vector<Panel>& panels
          << "set title '" << approximator_label(p.analysis->result->id) << "'\n"
          << "plot '" << data_file_name(p.analysis->result->id) << "' using 1:" << (spec.cost ? "4:5" : "2:3")
          << " with yerrorlines pt 7 ps 0.3 lc rgb '#1f4e9c' title 'ours: mean +-1 se'";
-    if (reference) body << ", lqr with lines dt 2 lc rgb 'black' title 'LQR optimum (ours)'";
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      body << ", " << names[i] << " with lines dt " << 2 + i << " lc rgb '" << (i == 0 ? "black" : "#b22222") << "' title '"
+           << lines[i]->title << "'";
     body << "\n";
   }
   body << "unset multiplot\n";
@@ -159,10 +168,10 @@ bool gnuplot_available(const std::string& gnuplot) {
 }
 
 std::vector<FigureFile> write_figures(const fs::path& results_dir, const AnalysisMap& analyses,
-                                      std::optional<double> lqr_cost, const FigureOptions& options) {
+                                      const std::vector<ReferenceLine>& references, const FigureOptions& options) {
   fs::create_directories(results_dir / "plot_data");
   for (const auto& [id, analysis] : analyses) {
-    if (analysis.result->approximator == "lqr") continue;
+    if (analysis.result->approximator == "lqr" || analysis.result->approximator == "optimal") continue;
     write_data_file(results_dir / data_file_name(id), analysis);
   }
   if (options.render && !gnuplot_available(options.gnuplot)) {
@@ -201,7 +210,7 @@ std::vector<FigureFile> write_figures(const fs::path& results_dir, const Analysi
     const int width = std::max(kMinWidthPx, kPanelWidthPx * n_columns);
     const int height = kPanelHeightPx * n_rows + kTitleHeightPx;
     const double title_fraction = static_cast<double>(kTitleHeightPx) / height;
-    const std::string body = figure_body(spec, panels, n_rows, n_columns, title_fraction, lqr_cost);
+    const std::string body = figure_body(spec, panels, n_rows, n_columns, title_fraction, references);
     const std::string name = spec.name;
     const fs::path script = results_dir / (name + ".gp");
     {

@@ -29,12 +29,19 @@ struct FigureFile {
 // True if `gnuplot --version` runs successfully.
 bool gnuplot_available(const std::string& gnuplot);
 
+// A horizontal line on an environment's cost figure: an optimum (LQR, dynamic programming).
+struct ReferenceLine {
+  std::string environment;
+  double cost = 0.0;
+  std::string title;  // e.g. "LQR optimum (ours)"
+};
+
 // Writes plot_data/<configuration>.dat for every learner, one script per
 // figure whose environment has at least one learner, and (if options.render)
-// runs gnuplot on each. lqr_cost, if given, is drawn as a reference line on
-// the double-integrator cost figure. Throws std::runtime_error if gnuplot is
+// runs gnuplot on each. Each reference line is drawn dashed on its
+// environment's cost figure. Throws std::runtime_error if gnuplot is
 // missing or fails (the message names the script and its log file).
 std::vector<FigureFile> write_figures(const std::filesystem::path& results_dir, const AnalysisMap& analyses,
-                                      std::optional<double> lqr_cost, const FigureOptions& options);
+                                      const std::vector<ReferenceLine>& references, const FigureOptions& options);
 
 }  // namespace rli::report

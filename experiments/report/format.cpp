@@ -23,6 +23,7 @@ std::string word(std::string_view part) {
   if (part == "double_integrator") return "double integrator";
   if (part == "pendulum") return "pendulum";
   if (part == "lqr") return "LQR (optimal)";
+  if (part == "optimal") return "Optimal (dynamic programming)";
   if (part == "cmac") return "CMAC";
   if (part == "instance_based") return "instance-based";
   if (part == "case_based") return "case-based";

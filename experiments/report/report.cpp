@@ -15,6 +15,7 @@
 #include "experiments/report/paper_values.h"
 #include "experiments/report/results.h"
 #include "experiments/report/statistics.h"
+#include "experiments/report/trajectory_figure.h"
 
 namespace rli::report {
 namespace {
@@ -107,7 +108,7 @@ void collect_warnings(Context& ctx) {
     }
     const int paper_trial = c.environment == "pendulum" ? kPaperReportTrialPendulum
                                                         : kPaperReportTrialDoubleIntegrator;
-    if (c.approximator != "lqr" && c.report_trial != paper_trial) {
+    if (c.approximator != "lqr" && c.approximator != "optimal" && c.report_trial != paper_trial) {
       ctx.warnings.push_back(c.id + ": reported at trial " + std::to_string(c.report_trial) +
                              ", the paper at trial " + std::to_string(paper_trial));
     }
@@ -158,8 +159,8 @@ void write_results_table(std::ostream& out, const Context& ctx, const char* titl
   out << "## " << title << "\n\n"
       << table_row({"configuration", "paper cost mean (se)", "ours cost mean (se)", "ours cost sd",
                     "paper steps mean", "ours steps mean (se)", "ours steps sd",
-                    "abs(ours - paper) / combined se"})
-      << table_rule(8);
+                    "abs(ours - paper) / combined se", "ours / optimal"})
+      << table_rule(9);
   std::vector<std::string> listed;
   const auto row_for = [&](const std::string& id, const std::optional<PaperCell>& paper, bool in_paper) {
     listed.push_back(id);
@@ -168,7 +169,7 @@ void write_results_table(std::ostream& out, const Context& ctx, const char* titl
     const std::string paper_steps = !in_paper ? "(not in paper)" : paper ? fixed(paper->steps_mean, 0) : "N/A";
     const ConfigurationResult* ours = ctx.run.find(id);
     if (ours == nullptr) {
-      out << table_row({configuration_label(id), paper_cost, "(not run)", "", paper_steps, "", "", ""});
+      out << table_row({configuration_label(id), paper_cost, "(not run)", "", paper_steps, "", "", "", ""});
       return;
     }
     std::string distance = "";
@@ -178,11 +179,23 @@ void write_results_table(std::ostream& out, const Context& ctx, const char* titl
       // The optimal controller: no spread in the paper, so report the gap itself.
       distance = "(paper se 0; abs. difference " + fixed(std::abs(ours->cost.mean - paper->cost_mean), 4) + ")";
     }
+    const std::string ratio = ours->approximator == "optimal"  ? "1 (the optimum)"
+                              : ours->cost_ratio_to_optimal ? fixed(*ours->cost_ratio_to_optimal, 3)
+                                                            : "";
     out << table_row({configuration_label(id), paper_cost, mean_se(ours->cost.mean, ours->cost.se, 4),
                       fixed(ours->cost.sd, 4), paper_steps, mean_se(ours->steps.mean, ours->steps.se, 2),
-                      fixed(ours->steps.sd, 2), distance});
+                      fixed(ours->steps.sd, 2), distance, ratio});
   };
-  for (const PaperTableRow& row : paper_rows) row_for(std::string(row.id), row.cell, /*in_paper=*/true);
+  // Our dynamic-programming optimum follows the paper's optimal row (Table 6)
+  // or opens the table (Table 7, which has none).
+  const std::string optimal = std::string(environment) + "/optimal";
+  const bool has_optimal = ctx.run.find(optimal) != nullptr;
+  if (has_optimal && (paper_rows.empty() || paper_rows.front().id.find("/lqr") == std::string_view::npos))
+    row_for(optimal, std::nullopt, /*in_paper=*/false);
+  for (const PaperTableRow& row : paper_rows) {
+    row_for(std::string(row.id), row.cell, /*in_paper=*/true);
+    if (has_optimal && row.id.find("/lqr") != std::string_view::npos) row_for(optimal, std::nullopt, false);
+  }
   for (const ConfigurationResult& c : ctx.run.configurations) {
     if (c.environment != environment) continue;
     if (std::find(listed.begin(), listed.end(), c.id) != listed.end()) continue;
@@ -192,7 +205,9 @@ void write_results_table(std::ostream& out, const Context& ctx, const char* titl
   // Say so when our learners were summarised at another trial than the paper's.
   std::vector<int> other_trials;
   for (const ConfigurationResult& c : ctx.run.configurations) {
-    if (c.environment != environment || c.approximator == "lqr" || c.report_trial == paper_trial) continue;
+    if (c.environment != environment || c.approximator == "lqr" || c.approximator == "optimal" ||
+        c.report_trial == paper_trial)
+      continue;
     if (std::find(other_trials.begin(), other_trials.end(), c.report_trial) == other_trials.end()) {
       other_trials.push_back(c.report_trial);
     }
@@ -345,7 +360,8 @@ void write_figure_section(std::ostream& out, const std::vector<FigureFile>& figu
   out << "## Figures\n\n"
       << "Our learning curves in the layout of the paper's Figures 13, 14, 16 and 17: mean per trial across "
          "replications with +-1 standard-error bars; uniform left, non-uniform right; one row per "
-         "approximator run. The dashed line on the double-integrator cost figure is our LQR optimum. "
+         "approximator run. The dashed lines on the cost figures are our optima: LQR (double integrator) and "
+         "dynamic programming with the agents' candidate actions (both tasks). "
          "Gnuplot scripts (`*.gp`) and data (`plot_data/`) are in this folder.\n\n";
   if (figures.empty()) out << "(no learning-curve configurations in this run)\n\n";
   for (const FigureFile& f : figures) {
@@ -370,16 +386,25 @@ void write_report(const fs::path& results_dir, const ReportOptions& options) {
     }
   }
   AnalysisMap learners;
-  std::optional<double> lqr_cost;
-  for (const auto& [id, a] : analyses) {
-    if (a.result->approximator == "lqr") {
-      if (a.result->environment == "double_integrator") lqr_cost = a.result->cost.mean;
-    } else {
-      learners.emplace(id, a);
-    }
+  std::vector<ReferenceLine> references;
+  for (const ConfigurationResult& c : run.configurations) {
+    if (c.approximator == "lqr" && c.environment == "double_integrator")
+      references.push_back({.environment = c.environment, .cost = c.cost.mean, .title = "LQR optimum (ours)"});
   }
-  const std::vector<FigureFile> figures = write_figures(
-      results_dir, learners, lqr_cost, FigureOptions{.gnuplot = options.gnuplot, .render = options.render_figures});
+  for (const ConfigurationResult& c : run.configurations) {
+    if (c.approximator == "optimal")
+      references.push_back(
+          {.environment = c.environment, .cost = c.cost.mean, .title = "optimum, dynamic programming (ours)"});
+  }
+  for (const auto& [id, a] : analyses) {
+    if (a.result->approximator != "lqr" && a.result->approximator != "optimal") learners.emplace(id, a);
+  }
+  const FigureOptions figure_options{.gnuplot = options.gnuplot, .render = options.render_figures};
+  std::vector<FigureFile> figures = write_figures(results_dir, learners, references, figure_options);
+  for (const ConfigurationResult& c : run.configurations) {
+    if (c.approximator != "optimal") continue;
+    if (auto f = write_trajectory_figure(results_dir, c, figure_options)) figures.push_back(*f);
+  }
 
   Context ctx{.run = run, .analyses = analyses, .options = options, .warnings = {}};
   collect_warnings(ctx);

@@ -121,6 +121,16 @@ ConfigurationResult read_configuration(const json& c, std::size_t index, const f
     fail("missing per-trial CSV " + r.trials_csv.string() + " (configuration " + r.id + ")");
   }
   r.rows = read_trials_csv(r.trials_csv);
+  r.cost_ratio_to_optimal = optional_key<double>(c, "cost_ratio_to_optimal", where);
+  if (const auto t = optional_key<std::string>(c, "trajectory_csv", where)) {
+    r.trajectory_csv = dir / *t;
+    if (!fs::is_regular_file(*r.trajectory_csv))
+      fail("missing trajectory CSV " + r.trajectory_csv->string() + " (configuration " + r.id + ")");
+  }
+  if (const auto o = c.find("optimal"); o != c.end() && o->is_object()) {
+    r.dp_value = optional_key<double>(*o, "dp_value", where + ".optimal");
+    r.optimal_grid = optional_key<std::string>(*o, "grid", where + ".optimal");
+  }
   return r;
 }
 

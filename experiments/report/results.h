@@ -6,7 +6,8 @@
 // "skewing" (string or null), "replications", "trials", "report_trial",
 // "max_steps", "cost": {"mean","sd","se"}, "steps": {"mean","sd","se"},
 // "first_all_in_bounds_trial" (int or null), "paper" (object or null),
-// "wall_seconds", "trials_csv", optional "diverged_replications"}, ...]}
+// "wall_seconds", "trials_csv", optional "diverged_replications",
+// "cost_ratio_to_optimal", "trajectory_csv", "optimal"}, ...]}
 //
 // Per-trial CSV: optional leading '#' comment lines, then the header
 // "replication,trial,steps,cost,cases,in_bounds", then one row per
@@ -45,7 +46,7 @@ struct TrialRow {
 struct ConfigurationResult {
   std::string id;           // e.g. "double_integrator/cmac/uniform"
   std::string environment;  // "double_integrator" | "pendulum"
-  std::string approximator; // "lqr" | "cmac" | "instance_based" | "case_based"
+  std::string approximator; // "lqr" | "optimal" | "cmac" | "instance_based" | "case_based"
   std::optional<std::string> skewing;  // "uniform" | "nonuniform"; none for lqr
   int replications = 0;
   int trials = 0;
@@ -58,6 +59,14 @@ struct ConfigurationResult {
   std::optional<int> diverged_replications;
   std::filesystem::path trials_csv;  // resolved against the results folder
   std::vector<TrialRow> rows;        // the CSV's contents
+  // A learner's mean cost at the report trial over the optimum of its task
+  // (optional key "cost_ratio_to_optimal"; null or absent: no optimum).
+  std::optional<double> cost_ratio_to_optimal;
+  // An optimal baseline ("approximator": "optimal"): its trajectory CSV
+  // (optional key "trajectory_csv", resolved) and "optimal": {"dp_value", "grid"}.
+  std::optional<std::filesystem::path> trajectory_csv;
+  std::optional<double> dp_value;
+  std::optional<std::string> optimal_grid;
 
   // Replications behind the report-trial cost statistics: cost.n if
   // recorded, else `replications`.
