@@ -19,6 +19,7 @@
 #include "experiments/lib/optimal_baseline.h"
 #include "experiments/lib/optimal_results.h"
 #include "experiments/lib/output_file.h"
+#include "rlinterface/format_number.h"
 
 namespace po = boost::program_options;
 
@@ -73,11 +74,12 @@ int main(int argc, char* argv[]) {
         ("environment", po::value(&environment)->default_value(environment),
          "double_integrator or pendulum; picks the default --config")
         ("config", po::value(&config)->default_value(""),
-         "INI file whose environment parameters, max_steps and one-step search (sarsa.action_levels,\n"
+         "INI file whose environment parameters, max_steps and one-step search (sarsa.action_levels, "
          "sarsa.action_placement) define the task; default experiments/configs/<environment>_cmac.ini")
         ("grid", po::value(&grids_text)->default_value(""),
-         "grid nodes per state variable: N, N0xN1, or a comma-separated list of them for a refinement\n"
-         "table (3 to 100000 each); default 129x129, the one make run uses (the angle first)")
+         "grid nodes per state variable: N, N0xN1, or a comma-separated list of them for a refinement "
+         "table (3 to 100000 each; a periodic angle has N cells around the circle); default 129x129, the one "
+         "make run uses")
         ("action-levels", po::value(&levels)->default_value(0),
          "number of actions (1 to 100000); 0 = the config's sarsa.action_levels (the agents' candidates)")
         ("action-placement", po::value(&placement)->default_value(""),
@@ -86,10 +88,10 @@ int main(int argc, char* argv[]) {
          "decision steps of the trial, the DP horizon (1 to 100000); 0 = the config's max_steps")
         ("threads", po::value(&threads)->default_value(threads),
          "worker threads (1 to 64; the results do not depend on it)")
-        ("tolerance", po::value(&tolerance)->default_value(tolerance),
+        ("tolerance", po::value(&tolerance)->default_value(tolerance, "0.005"),
          "relative change between successive grids below which the table says converged (0 to 1)")
         ("output,o", po::value(&output)->default_value(""),
-         "trajectory CSV of the last grid (time, state, action, cumulative_cost); '-' for none;\n"
+         "trajectory CSV of the last grid (time, state, action, cumulative_cost); '-' for none; "
          "default results/optimal_<environment>_trajectory.csv");
     po::variables_map vm;
     if (!rli::cli::parse_command_line(argc, argv, options, vm)) return 0;
@@ -99,7 +101,7 @@ int main(int argc, char* argv[]) {
     rli::cli::require_range("--max-steps", max_steps, 0, 100000);
     rli::cli::require_range("--threads", threads, 1, 64);
     if (!(tolerance >= 0.0 && tolerance <= 1.0))
-      throw rli::cli::UsageError("--tolerance = " + std::to_string(tolerance) + " is out of range; accepted: [0, 1]");
+      throw rli::cli::UsageError("--tolerance = " + rli::format_number(tolerance) + " is out of range; accepted: [0, 1]");
     if (!placement.empty() && placement != "midpoints" && placement != "endpoints")
       throw rli::cli::UsageError("--action-placement = " + placement + " is not accepted; accepted: midpoints, endpoints");
 
@@ -126,10 +128,9 @@ int main(int argc, char* argv[]) {
       grids = parse_grids(grids_text);
     }
     if (output.empty()) output = "results/optimal_" + environment + "_trajectory.csv";
-    std::unique_ptr<rli::OutputFile> file;
-    if (output != "-") {  // refused before the work
+    if (output != "-") {  // refused before the work; written at the end (an interrupt leaves nothing)
       try {
-        file = std::make_unique<rli::OutputFile>(output);
+        rli::OutputFile probe(output);
       } catch (const std::runtime_error& e) {
         throw rli::cli::UsageError(std::string("--output: ") + e.what() + "; accepted: a file that can be written");
       }
@@ -162,9 +163,10 @@ int main(int argc, char* argv[]) {
       previous = last.cost;
     }
     std::printf("optimum (simulated greedy policy): %.4f\n", last.cost);
-    if (file) {
-      rli::write_trajectory_csv(file->stream(), last);
-      file->commit();
+    if (output != "-") {
+      rli::OutputFile file(output);
+      rli::write_trajectory_csv(file.stream(), last);
+      file.commit();
       std::printf("trajectory: %s\n", output.c_str());
     }
     return 0;

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <new>
+#include <string>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -88,7 +90,16 @@ DpSolution solve_finite_horizon(const DpProblem& problem, int threads, DpStatist
 
   // The transitions do not depend on the time to go: each is simulated once.
   auto start = std::chrono::steady_clock::now();
-  std::vector<Transition> table(n * m);
+  std::vector<Transition> table;
+  std::vector<std::vector<float>> history;
+  try {
+    table.resize(n * m);
+    history.reserve(static_cast<std::size_t>(problem.horizon - 1));
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("dynamic programming: not enough memory for " + std::to_string(n * m) +
+                             " transitions (" + std::to_string(n * m * sizeof(Transition) >> 20) +
+                             " MiB); use a smaller grid or fewer actions");
+  }
   parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const RealVector x = grid.node(i);
@@ -109,8 +120,6 @@ DpSolution solve_finite_horizon(const DpProblem& problem, int threads, DpStatist
 
   start = std::chrono::steady_clock::now();
   std::vector<double> previous(n, 0.0), current(n, 0.0);  // V_{k-1}, V_k
-  std::vector<std::vector<float>> history;
-  history.reserve(static_cast<std::size_t>(problem.horizon - 1));
   for (int k = 1; k <= problem.horizon; ++k) {
     const std::span<const double> v(previous);
     parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
@@ -125,7 +134,14 @@ DpSolution solve_finite_horizon(const DpProblem& problem, int threads, DpStatist
       }
     });
     std::swap(previous, current);
-    if (k < problem.horizon) history.emplace_back(previous.begin(), previous.end());
+    if (k == problem.horizon) break;
+    try {
+      history.emplace_back(previous.begin(), previous.end());
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error("dynamic programming: not enough memory for the value of " + std::to_string(n) +
+                               " nodes at each of " + std::to_string(problem.horizon) +
+                               " steps; use a smaller grid or a shorter trial");
+    }
   }
   if (statistics != nullptr) statistics->sweep_seconds = seconds_since(start);
   return DpSolution(problem, std::move(history), std::move(previous));
