@@ -55,6 +55,8 @@ rli_add_test(NAME test_memory_agents SOURCES ${T}/test_memory_agents.cpp LIBS rl
 rli_add_test(NAME test_registry SOURCES ${T}/test_registry.cpp LIBS rli::experiments)
 # The dynamic-programming optimum against the Riccati solutions and fixed policies.
 rli_add_test(NAME test_optimal SOURCES ${T}/test_optimal.cpp LIBS rli::experiments)
+add_test(NAME optimal_bad_input COMMAND bash ${T}/test_optimal_bad_input.sh $<TARGET_FILE:optimal>)
+set_tests_properties(optimal_bad_input PROPERTIES LABELS robustness TIMEOUT 120)
 rli_add_test(NAME test_sweep_grid SOURCES ${T}/test_sweep_grid.cpp LIBS rli::experiments)
 
 # Fast and naive approximators give bit-identical per-trial results, and the
