@@ -2,7 +2,7 @@
 # Installs the Debian packages the build needs, when they are missing.
 # As root it runs apt-get; otherwise it prints the exact command to run.
 set -e
-PACKAGES="cmake g++ make libeigen3-dev libboost-program-options-dev libboost-test-dev libboost-math-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev clang-14 libclang-rt-14-dev doxygen"
+PACKAGES="cmake g++ make libeigen3-dev libboost-program-options-dev libboost-test-dev libboost-math-dev nlohmann-json3-dev gnuplot-nox libbenchmark-dev clang-14 libclang-rt-14-dev doxygen openmpi-bin libopenmpi-dev"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -53,6 +53,7 @@ rli_add_test(NAME test_runner SOURCES ${T}/test_runner.cpp LIBS rli::experiments
 rli_add_test(NAME test_agent_file SOURCES ${T}/test_agent_file.cpp LIBS rli::experiments)
 rli_add_test(NAME test_memory_agents SOURCES ${T}/test_memory_agents.cpp LIBS rli::experiments)
 rli_add_test(NAME test_registry SOURCES ${T}/test_registry.cpp LIBS rli::experiments)
+rli_add_test(NAME test_sweep_grid SOURCES ${T}/test_sweep_grid.cpp LIBS rli::experiments)
 # The dynamic-programming optimum against the Riccati solutions and fixed policies.
 rli_add_test(NAME test_optimal SOURCES ${T}/test_optimal.cpp LIBS rli::experiments)
 add_test(NAME optimal_bad_input COMMAND bash ${T}/test_optimal_bad_input.sh $<TARGET_FILE:optimal>)
@@ -106,3 +107,18 @@ set_tests_properties(robustness_hostile PROPERTIES LABELS robustness TIMEOUT 600
 # Checkpoints and agent files under resume: --save-agent resumed, checksums, a replaced --load-agent, CRLF.
 add_test(NAME robustness_checkpoints COMMAND bash ${T}/test_checkpoints.sh $<TARGET_FILE:double_integrator_cmac>)
 set_tests_properties(robustness_checkpoints PROPERTIES LABELS robustness TIMEOUT 600)
+
+# The sweep (doc/SWEEPS.md). On threads: the base configuration's trials.csv
+# reproduced, bad input, interrupted and killed sweeps resumed. Over MPI:
+# mpirun -np 1 and -np 2 give the bytes of threads, a killed rank resumed;
+# label mpi, which make check-sanitize leaves out (Open MPI's own leaks at
+# MPI_Init fail LeakSanitizer).
+add_test(NAME sweep_threads COMMAND bash ${T}/test_sweep.sh $<TARGET_FILE:sweep> $<TARGET_FILE:pendulum_cmac>
+  ${PROJECT_SOURCE_DIR}/experiments/configs)
+set_tests_properties(sweep_threads PROPERTIES LABELS "sweep;robustness" TIMEOUT 300)
+get_target_property(rli_sweep_definitions sweep COMPILE_DEFINITIONS)
+if(rli_sweep_definitions MATCHES "RLI_HAVE_MPI" AND MPIEXEC_EXECUTABLE)
+  add_test(NAME sweep_mpi COMMAND bash ${T}/test_sweep_mpi.sh $<TARGET_FILE:sweep> ${MPIEXEC_EXECUTABLE}
+    ${PROJECT_SOURCE_DIR}/experiments/configs)
+  set_tests_properties(sweep_mpi PROPERTIES LABELS "sweep;mpi" TIMEOUT 300)
+endif()

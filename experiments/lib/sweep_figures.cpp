@@ -46,6 +46,21 @@ std::string gp(const std::string& s) {
   return q + "'";
 }
 
+// A double-quoted gnuplot string, where \n is a line break.
+std::string gp_lines(const std::string& first, const std::string& second) {
+  auto escape = [](const std::string& t) {
+    std::string e;
+    for (char ch : t) {
+      if (ch == '"' || ch == '\\') e += '\\';
+      e += ch;
+    }
+    return e;
+  };
+  std::string q(1, '"');
+  q.append(escape(first)).append("\\n").append(escape(second)).append(1, '"');
+  return q;
+}
+
 double number(const nlohmann::json& x) {
   return x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
@@ -94,7 +109,8 @@ std::vector<std::string> write_sweep_figures(const fs::path& dir, const FigureRe
     data.precision(10);
     std::ostringstream body;
     body.precision(10);
-    body << "set title " << gp(request.title + "\\n" + what + (fixed.empty() ? "" : "; " + fixed)) << " noenhanced\n"
+    body << "reset\n"  // the SVG pass must not inherit the PNG pass's ranges
+         << "set title " << gp_lines(request.title, what + (fixed.empty() ? "" : "; " + fixed)) << " noenhanced\n"
          << "set datafile missing 'NaN'\n";
     if (axes.size() == 1) {
       data << "# index " << axes[0].key << " cost_mean cost_se\n";
@@ -103,7 +119,7 @@ std::vector<std::string> write_sweep_figures(const fs::path& dir, const FigureRe
         const double se = number(cost["se"]);
         data << i << ' ' << number(cost["mean"]) << ' ' << (std::isfinite(se) ? se : 0.0) << '\n';
       }
-      body << "set xlabel " << gp(axes[0].key) << " noenhanced\nset ylabel 'mean cost'\n"
+      body << "set xlabel " << gp(axes[0].key) << " noenhanced\nset ylabel 'mean cost +-1 standard error'\n"
            << "set xtics " << tics(axes[0]) << "\nset xrange [-0.5:" << axes[0].values.size() - 0.5 << "]\n"
            << "set grid\nunset key\n"
            << "plot '" << name << ".dat' using 1:2:3 with yerrorlines pt 7 lc rgb '#1f4e9c'\n";
@@ -117,14 +133,18 @@ std::vector<std::string> write_sweep_figures(const fs::path& dir, const FigureRe
         }
         data << '\n';
       }
-      body << "set xlabel " << gp(axes[0].key) << " noenhanced\nset ylabel " << gp(axes[1].key) << " noenhanced\n"
+      // Dark labels on the bright end of the palette, light ones elsewhere
+      // (stats before the ranges, which would filter its values).
+      body << "stats '" << name << ".dat' using 3 nooutput\n"
+           << "bright = STATS_min + 0.7 * (STATS_max - STATS_min)\n"
+           << "set xlabel " << gp(axes[0].key) << " noenhanced\nset ylabel " << gp(axes[1].key) << " noenhanced\n"
            << "set xtics " << tics(axes[0]) << "\nset ytics " << tics(axes[1]) << "\n"
            << "set xrange [-0.5:" << axes[0].values.size() - 0.5 << "]\nset yrange [-0.5:" << n1 - 0.5 << "]\n"
            << "set cblabel 'mean cost (lower is better)'\n"
            << "set palette defined (0 '#0d0887', 0.35 '#7e03a8', 0.65 '#cc4778', 0.85 '#f89540', 1 '#f0f921')\n"
            << "unset key\n"
-           << "plot '" << name << ".dat' using 1:2:3 with image, '' using 1:2:(sprintf('%.1f', $3)) with labels "
-              "tc rgb 'white' font ',9'\n";
+           << "plot '" << name << ".dat' using 1:2:3 with image, '' using 1:2:(sprintf('%.1f', $3)):"
+              "($3 > bright ? 0x000000 : 0xffffff) with labels tc rgb variable font ',9'\n";
     }
     if (!data) throw std::runtime_error("cannot write " + (dir / (name + ".dat")).string());
     data.close();
