@@ -92,7 +92,7 @@ rc=$?
 [[ ! -e A/summary.json && ! -e A/sweep.csv ]] || fail "the interrupted sweep wrote results"
 kept=$(grep -c '^job ' A/jobs.journal)
 grep -q "^sweep: interrupted: $kept of 36 jobs finished, kept in A/jobs.journal" a.err || fail "no 'interrupted' line: $(tail -3 a.err)"
-resume=$(sed -n 's/^sweep: to resume: //p' a.err)
+resume=$(sed -n 's/^sweep: to resume (with any number of processes): //p' a.err)
 [[ $resume == *" --results A --resume" ]] || fail "resume hint '$resume'"
 $resume >b.out 2>b.err || fail "resumed sweep failed: $(tail -2 b.err)"
 grep -q "^sweep: resuming: $kept of 36 jobs already finished in A/jobs.journal" b.err || fail "no 'resuming' line: $(cat b.err)"

@@ -122,7 +122,7 @@ constexpr const char* usage_text =
 void print_help(const po::options_description& sweep_options, ExperimentConfig& c) {
   std::cout << sweep_options << "\n"
             << "Every option below is a fixed override of the base configuration (command line wins over\n"
-               "--config), and each can be a --grid axis (but threads and replications).\n\n"
+               "--config), and each can be a --grid axis (except threads and replications).\n\n"
             << experiment_options(c) << "\n";
 }
 
@@ -457,7 +457,7 @@ int sweep_main(int argc, char* argv[], const std::string& program, Transport* tr
     if (finished < total) {
       std::fprintf(stderr,
                    "%s: interrupted: %d of %d jobs finished, kept in %s; no sweep.csv or summary.json written\n"
-                   "%s: to resume: %s\n",
+                   "%s: to resume (with any number of processes): %s\n",
                    program.c_str(), finished, total, journal_path(plan.results).c_str(), program.c_str(),
                    command_line.c_str());
       return 130;
