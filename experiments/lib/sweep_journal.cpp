@@ -1,5 +1,6 @@
 #include "experiments/lib/sweep_journal.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -142,16 +143,24 @@ Journal::Journal(const std::filesystem::path& path) : path_(path) {
 }
 
 Journal::~Journal() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (file_ != nullptr) {
+    ::fsync(fileno(file_));
+    std::fclose(file_);
+  }
 }
 
 void Journal::append(const std::string& line) {
   const std::string text = line + '\n';
-  // Synced per line: a job costs seconds, a sync milliseconds, and a line
-  // on disk is a job a killed run does not repeat.
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0 ||
-      ::fsync(fileno(file_)) != 0)
+  // Flushed per line: once the kernel has it, a killed process loses no
+  // finished job. Synced to the disk at most once a second: a sync can cost
+  // milliseconds (more on a network file system), a short job not much more.
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0)
     throw std::runtime_error("cannot write " + path_.string());
+  const auto now = std::chrono::steady_clock::now();
+  if (now - synced_ >= std::chrono::seconds(1)) {
+    if (::fsync(fileno(file_)) != 0) throw std::runtime_error("cannot write " + path_.string());
+    synced_ = now;
+  }
 }
 
 JournalContents read_journal(const std::filesystem::path& path) {

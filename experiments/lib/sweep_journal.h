@@ -1,7 +1,7 @@
 #pragma once
 // The results of a sweep as they arrive: one line per finished job
-// (configuration, replication) in DIR/jobs.journal, appended and flushed to
-// disk as each job finishes, so a killed run loses no finished work, and
+// (configuration, replication) in DIR/jobs.journal, appended and flushed as
+// each job finishes, so a killed run loses no finished work, and
 // --resume reruns only the jobs that have no line. The same line is the
 // message a worker process sends the coordinator.
 //
@@ -12,6 +12,7 @@
 // none), CRC the CRC-32 of everything before it. A line torn by a kill
 // fails its checksum and is ignored.
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -38,7 +39,8 @@ std::optional<JobRecord> decode(const std::string& line);
 inline constexpr const char* journal_header = "# rli-sweep-journal 1";
 std::filesystem::path journal_path(const std::filesystem::path& results);
 
-// Appends lines to the journal; each append is flushed and synced.
+// Appends lines to the journal: each is flushed at once (a killed process
+// loses none), and synced to the disk at least once a second and at the end.
 class Journal {
  public:
   explicit Journal(const std::filesystem::path& path);  // creates it with its header if missing
@@ -50,6 +52,7 @@ class Journal {
  private:
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
+  std::chrono::steady_clock::time_point synced_{};
 };
 
 struct JournalContents {
