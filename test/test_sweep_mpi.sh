@@ -24,9 +24,9 @@ same_results() {  # DIR1 DIR2 WHAT
   cmp "$1/sweep.csv" "$2/sweep.csv" || fail "$3: sweep.csv differs"
   diff <(strip "$1/summary.json") <(strip "$2/summary.json") >/dev/null || fail "$3: summary.json differs"
 }
-common=(--config "$configs/pendulum_cmac.ini" --skewing nonuniform --replications 4
+common=(--config "$configs/pendulum_cmac.ini" --skewing nonuniform
   --grid sarsa.alpha=0.05,0.1,0.2 --grid sarsa.lambda=0.5,0.9 --no-figures)
-args=("${common[@]}" --trials 15)
+args=("${common[@]}" --replications 4 --trials 15)
 
 # 1. Threads, one rank, two ranks: the same bytes.
 "$sweep" "${args[@]}" --results T >t.out 2>t.err || fail "threads: $(tail -2 t.err)"
@@ -49,7 +49,7 @@ rc=$?
 echo "ok: $(grep '^sweep: error: ' bad.err)"
 
 # 3. A rank killed mid-run: the job aborts, the journal keeps every finished job, --resume completes it.
-long=("${common[@]}" --trials 150)
+long=("${common[@]}" --replications 10 --trials 150)
 "$sweep" "${long[@]}" --results U >/dev/null 2>&1 || fail "uninterrupted long sweep"
 "${mpirun[@]}" -np 2 "$sweep" "${long[@]}" --results K >k.out 2>k.err &
 pid=$!
@@ -69,6 +69,6 @@ rc=$?
 kept=$(grep -c '^job ' K/jobs.journal)
 [[ ! -e K/summary.json ]] || fail "summary.json written after a rank was killed"
 "${mpirun[@]}" -np 2 "$sweep" "${long[@]}" --results K --resume >r.out 2>r.err || fail "resume: $(tail -3 r.err)"
-grep -q "^sweep: resuming: [0-9]* of 24 jobs already finished" r.err || fail "no 'resuming' line: $(cat r.err)"
+grep -q "^sweep: resuming: [0-9]* of 60 jobs already finished" r.err || fail "no 'resuming' line: $(cat r.err)"
 same_results K U "rank killed and resumed"
 echo "ok: rank 1 killed after $kept finished jobs (mpirun exit $rc), resumed under mpirun to the same bytes"
