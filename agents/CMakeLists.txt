@@ -6,6 +6,7 @@ rli_library(NAME rli_agents EXPORT_NAME agents SOURCES
   approximator.h
   candidate_actions.cpp candidate_actions.h
   case_based.cpp case_based.h
+  case_memory.cpp case_memory.h
   cmac.cpp cmac.h
   instance_based.cpp instance_based.h
   learned_state.h

@@ -1,6 +1,5 @@
 #include "agents/case_based.h"
 
-#include "agents/learned_state.h"
 #include "agents/state_action_space.h"
 #include "rlinterface/format_number.h"
 
@@ -15,13 +14,7 @@ namespace rli {
 
 namespace {
 
-constexpr std::size_t kInitialReserve = 4096;  // cases reserved up front
-constexpr std::size_t kMaxCasesLimit = 100000000;
 constexpr int kMaxActions = 1000;
-
-[[noreturn]] void bad(const std::string& name, const std::string& value, const std::string& accepted) {
-  throw std::invalid_argument(name + " = " + value + " is out of range; accepted: " + accepted);
-}
 
 }  // namespace
 
@@ -30,15 +23,14 @@ std::string to_string(ActionTrace a) { return a == ActionTrace::printed ? "print
 std::string to_string(ActionSpacing a) { return a == ActionSpacing::skewed ? "skewed" : "raw"; }
 
 void CaseBasedParameters::validate() const {
-  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", format_number(tau_d), "tau_d > 0");
-  if (!(tau_kx > 0.0) || !std::isfinite(tau_kx)) bad("tau_kx", format_number(tau_kx), "tau_kx > 0");
-  if (!(tau_ku > 0.0) || !std::isfinite(tau_ku)) bad("tau_ku", format_number(tau_ku), "tau_ku > 0");
+  const auto bad = memory_parameter_out_of_range;
   if (!(rho >= 0.0 && rho <= 1.0)) bad("rho", format_number(rho), "[0, 1]");
   if (actions < 1 || actions > kMaxActions) bad("actions", std::to_string(actions), "1 to " + std::to_string(kMaxActions));
   for (double m : metric)
     if (!std::isfinite(m)) bad("metric", format_number(m), "finite numbers");
+  // Trace features are 32-bit: every value index i (N + 1) + j must fit.
   const std::size_t limit = std::min<std::size_t>(kMaxCasesLimit, 0xFFFFFFFEu / static_cast<std::size_t>(actions + 1));
-  if (max_cases < 1 || max_cases > limit) bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(limit));
+  validate_memory_parameters({{"tau_d", tau_d}, {"tau_kx", tau_kx}, {"tau_ku", tau_ku}}, max_cases, limit);
 }
 
 CaseBasedParameters CaseBasedParameters::paper_text() { return text_reading(CaseBasedParameters{}); }
@@ -85,8 +77,10 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   radius_k2_ = squared_radius(parameters_.threshold, parameters_.tau_kx);
   radius_d2_ = squared_radius(parameters_.threshold, parameters_.tau_d);
   // d^x <= r implies |dz| <= r / sigma_min(M): the grid's radius.
+  std::optional<NeighbourGrid> grid;
   if (parameters_.search == NeighbourSearch::grid)
-    grid_.emplace(std::sqrt(std::max(radius_k2_, radius_d2_)) / sigma_min_, space_.grid_axes(S));
+    grid.emplace(std::sqrt(std::max(radius_k2_, radius_d2_)) / sigma_min_, space_.grid_axes(S));
+  memory_ = CaseMemory(S, stride_, parameters_.max_cases, std::move(grid));
 
   // The case actions u_j (approximator coordinates), then in search coordinates.
   const VariableRange& a = ranges_[S];
@@ -108,16 +102,9 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   for (double u : action_positions_) action_search_.push_back(to_search(u));
   b_.assign(actions_, 0.0);
   wu_.assign(actions_, 0.0);
-  scratch_.assign(actions_, 0.0);
   candidate_weights_.resize(candidates_.size() * actions_);
   for (std::size_t c = 0; c < candidates_.size(); ++c)
     action_weights(to_search(candidates_[c]), &candidate_weights_[c * actions_]);
-
-  const std::size_t reserve = std::min(parameters_.max_cases, kInitialReserve);
-  coords_.reserve(reserve * S);
-  values_.reserve(reserve * stride_);
-  if (grid_) grid_->reserve(reserve);
-  near_.reserve(256);
   weights_.reserve(256);
 }
 
@@ -156,21 +143,22 @@ void CaseBased::action_weights(double u, double* w) const {
   for (std::size_t j = 0; j < actions_; ++j) w[j] /= sum;
 }
 
-void CaseBased::gather(const double* z, double radius2) {
-  near_.clear();
-  for_each_candidate_case(grid_, static_cast<std::uint32_t>(num_cases_), z, [&](std::uint32_t i) {
-    const double d2 = state_distance2(&coords_[i * state_size_], z);
-    if (d2 <= radius2) near_.push_back({i, d2});
-  });
-  if (grid_) sort_by_index(near_);
+const std::vector<Neighbour>& CaseBased::gather(const double* z, double radius2) {
+  return memory_.gather(z, radius2, [&](const double* c, const double* q) { return state_distance2(c, q); });
 }
 
-bool CaseBased::blend(double& a, double* b) const {
+void CaseBased::map_state(const double* state) {
+  std::copy_n(state, state_size_, z_.data());
+  z_[state_size_] = ranges_[state_size_].lo;
+  space_.map(z_.data(), z_.data());
+}
+
+bool CaseBased::blend(const std::vector<Neighbour>& near, double& a, double* b) const {
   double sum_w = 0.0, sum_a = 0.0;
   std::fill_n(b, actions_, 0.0);
-  for (const Neighbour& n : near_) {
+  for (const Neighbour& n : near) {
     const double w = kernel_x_(n.d2);
-    const double* v = &values_[n.id * stride_];
+    const double* v = memory_.values_of(n.id);
     sum_w += w;
     sum_a += w * v[0];
     for (std::size_t j = 0; j < actions_; ++j) b[j] += w * v[1 + j];
@@ -190,21 +178,16 @@ double CaseBased::combine(double a, const double* b, const double* w) const {
 
 double CaseBased::value(const double* point) {
   space_.map(point, z_.data());
-  gather(z_.data(), radius_k2_);  // NN_q, eq. 17
   double a = 0.0;
-  if (!blend(a, b_.data())) return 0.0;  // no neighbour
+  if (!blend(gather(z_.data(), radius_k2_), a, b_.data())) return 0.0;  // NN_q (eq. 17) empty
   action_weights(z_[state_size_], wu_.data());
   return combine(a, b_.data(), wu_.data());
 }
 
 void CaseBased::evaluate_candidates(const double* state, double* q) {
-  const std::size_t S = state_size_;
-  std::copy_n(state, S, z_.data());
-  z_[S] = ranges_[S].lo;
-  space_.map(z_.data(), z_.data());
-  gather(z_.data(), radius_k2_);  // NN_q, eq. 17: once for all candidates
+  map_state(state);
   double a = 0.0;
-  if (!blend(a, b_.data())) {
+  if (!blend(gather(z_.data(), radius_k2_), a, b_.data())) {  // NN_q, eq. 17: once for all candidates
     std::fill_n(q, candidates_.size(), 0.0);
     return;
   }
@@ -221,109 +204,58 @@ void CaseBased::evaluate_candidates_naive(const double* state, double* q) {
   }
 }
 
-std::uint32_t CaseBased::append(const double* z, double q, const double* qa) {
-  const auto id = static_cast<std::uint32_t>(num_cases_);
-  coords_.insert(coords_.end(), z, z + state_size_);
-  values_.push_back(q);
-  values_.insert(values_.end(), qa, qa + actions_);
-  ++num_cases_;
-  if (grid_) grid_->insert(z);
-  traces_.resize(values_.size());
-  return id;
-}
+void CaseBased::save(std::ostream& out) const { memory_.save(out, "case_based", {state_size_, actions_}); }
 
-void CaseBased::save(std::ostream& out) const {
-  out << "case_based " << num_cases_ << ' ' << state_size_ << ' ' << actions_ << '\n';
-  learned_state::write_values(out, coords_);
-  learned_state::write_values(out, values_);
-}
-
-void CaseBased::load(std::istream& in) {
-  const auto n = learned_state::read_header(in, "case_based", 3);
-  if (n[1] != state_size_ || n[2] != actions_)
-    throw std::runtime_error("agent file: case-based cases of another state size or number of actions");
-  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than max_cases");
-  const auto coords = learned_state::read_values(in, n[0] * state_size_, "the case-based states");
-  const auto values = learned_state::read_values(in, n[0] * stride_, "the case-based values");
-  coords_.clear();
-  values_.clear();
-  num_cases_ = 0;
-  traces_.clear();
-  if (grid_) grid_->clear();
-  for (std::size_t i = 0; i < n[0]; ++i) append(&coords[i * state_size_], values[i * stride_], &values[i * stride_ + 1]);
-}
+void CaseBased::load(std::istream& in) { memory_.load(in, "case_based", {state_size_, actions_}, "case-based"); }
 
 std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const double> qa) {
   if (qa.size() != actions_) throw std::invalid_argument("case-based: add_case needs one value per case action");
   if (memory_full()) throw std::length_error("case-based: memory is full (max_cases)");
-  std::vector<double> point(state, state + state_size_);
-  point.push_back(ranges_[state_size_].lo);
-  std::vector<double> z(state_size_ + 1);
-  space_.map(point.data(), z.data());
-  return append(z.data(), q, qa.data());
+  map_state(state);
+  std::vector<double> v{q};
+  v.insert(v.end(), qa.begin(), qa.end());
+  return memory_.append(z_.data(), v.data());
 }
 
 void CaseBased::neighbours(const double* state, std::vector<std::uint32_t>& out) {
   out.clear();
-  std::copy_n(state, state_size_, z_.data());
-  z_[state_size_] = ranges_[state_size_].lo;
-  space_.map(z_.data(), z_.data());
-  gather(z_.data(), radius_k2_);
-  for (const Neighbour& n : near_) out.push_back(n.id);
+  map_state(state);
+  for (const Neighbour& n : gather(z_.data(), radius_k2_)) out.push_back(n.id);
 }
 
 void CaseBased::visit(const double* point, double decay, double cutoff) {
-  traces_.decay(decay, cutoff);  // e <- lambda gamma e (eqs. 22, 23, "otherwise")
   space_.map(point, z_.data());
-  const double* z = z_.data();
-
-  // The cases within max(tau_k^x, tau_d): enough to decide d_min > tau_d.
-  gather(z, std::max(radius_k2_, radius_d2_));
-  double nearest2 = std::numeric_limits<double>::infinity();
-  for (const Neighbour& m : near_) nearest2 = std::min(nearest2, m.d2);
-  std::size_t kept = 0;  // NN(x, u): within tau_k^x (eq. 17)
-  for (const Neighbour& m : near_)
-    if (m.d2 <= radius_k2_) near_[kept++] = m;
-  near_.resize(kept);
-
-  // Case addition criterion: d^x_min > tau_d (section 3.3.3).
-  if (nearest2 > radius_d2_) {
-    if (memory_full()) {
-      ++cases_refused_;
-    } else {
-      double q0 = 0.0;
-      std::fill(scratch_.begin(), scratch_.end(), 0.0);
-      // Q_i = A and Q_ij = B_j: the new case alone reproduces the current
-      // estimate (eqs. 18-19) at its state, for every action (0 without
-      // neighbours: blend() then leaves q0 and scratch_ at 0).
-      if (parameters_.initial_value == NewCaseValue::estimate) blend(q0, scratch_.data());
-      const std::uint32_t id = append(z, q0, scratch_.data());
-      if (parameters_.addition == CaseAddition::before) near_.push_back({id, 0.0});  // the largest index: order kept
-    }
-  }
+  // Decay, NN(x, u) within tau_k^x (eq. 17), and a new case when
+  // d^x_min > tau_d. With initial_value = estimate it starts at Q_i = A,
+  // Q_ij = B_j: alone it reproduces the current estimate (eqs. 18-19) at its
+  // state, for every action (0 without neighbours).
+  const bool estimate = parameters_.initial_value == NewCaseValue::estimate;
+  const std::vector<Neighbour>& near = memory_.visit(
+      z_.data(), decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+      [&](const double* c, const double* q) { return state_distance2(c, q); },
+      [&](const std::vector<Neighbour>& nn, double* v) {
+        if (estimate) blend(nn, v[0], v + 1);
+      });
 
   // Replacing traces on NN(x, u).
-  const std::size_t n = near_.size();
+  const std::size_t n = near.size();
   if (n == 0) return;
   weights_.resize(n);
   double sum_w = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
-    weights_[j] = kernel_x_(near_[j].d2);
+    weights_[j] = kernel_x_(near[j].d2);
     sum_w += weights_[j];
   }
   action_weights(z_[state_size_], wu_.data());
   const double rho = parameters_.rho;
   const bool gradient = parameters_.action_trace == ActionTrace::gradient;
-  auto set = [&](std::uint32_t f, double e) {
-    // A trace below the cut-off is dropped, as decay() does.
-    if (e >= cutoff || traces_.get(f) != 0.0) traces_.replace(f, e);
-  };
   for (std::size_t m = 0; m < n; ++m) {
     const double wx = weights_[m] / sum_w;
-    const auto f = static_cast<std::uint32_t>(near_[m].id * stride_);
-    set(f, (1.0 - rho) * wx);  // eq. 22
+    const auto f = static_cast<std::uint32_t>(near[m].id * stride_);
+    memory_.replace_trace(f, (1.0 - rho) * wx, cutoff);  // eq. 22
     for (std::size_t j = 0; j < actions_; ++j)
-      set(f + 1 + static_cast<std::uint32_t>(j), gradient ? wx * rho * wu_[j] : rho * wu_[j]);  // eq. 23
+      memory_.replace_trace(f + 1 + static_cast<std::uint32_t>(j), gradient ? wx * rho * wu_[j] : rho * wu_[j],
+                            cutoff);  // eq. 23
   }
 }
 

@@ -38,10 +38,9 @@
 #include <string>
 #include <vector>
 
-#include "agents/active_traces.h"
 #include "agents/candidate_actions.h"
+#include "agents/case_memory.h"
 #include "agents/memory_kernel.h"
-#include "agents/neighbour_grid.h"
 #include "agents/skewing.h"
 #include "rlinterface/variable_range.h"
 
@@ -115,7 +114,7 @@ class CaseBased {
   /// Number of candidate actions of the one-step search.
   std::size_t num_candidates() const { return candidates_.size(); }
   /// Number of cases in memory.
-  std::size_t num_cases() const { return num_cases_; }
+  std::size_t num_cases() const { return memory_.num_cases(); }
   /// N, the actions per case.
   std::size_t num_actions() const { return actions_; }
   /// Number of state variables.
@@ -131,23 +130,23 @@ class CaseBased {
   void evaluate_candidates_naive(const double* state, double* q);
 
   /// Clears the eligibility traces (the start of a trial).
-  void begin_trial() { traces_.clear(); }
+  void begin_trial() { memory_.begin_trial(); }
   /// Decay, case addition on d^x, replacing traces (eqs. 22, 23).
   void visit(const double* point, double decay, double cutoff);
   /// Q_i, Q_ij += step e (eqs. 20, 21).
-  void update(double step) { traces_.add_to(values_, step); }
+  void update(double step) { memory_.update(step); }
 
   /// max_cases cases are stored: visit() adds no more.
-  bool memory_full() const { return num_cases_ >= parameters_.max_cases; }
+  bool memory_full() const { return memory_.full(); }
   /// Visits that wanted a new case while the memory was full.
-  std::size_t cases_refused() const { return cases_refused_; }
+  std::size_t cases_refused() const { return memory_.cases_refused(); }
   /// Adds a case at `state` (approximator coordinates) with state value q and
   /// action values qa (size num_actions()); returns its index.
   std::uint32_t add_case(const double* state, double q, std::span<const double> qa);
   /// The cases within tau_k^x of `state`, by index (ascending).
   void neighbours(const double* state, std::vector<std::uint32_t>& out);
   /// Case i's state in search coordinates (scaled, wrapped).
-  const double* case_coordinates(std::size_t i) const { return &coords_[i * state_size_]; }
+  const double* case_coordinates(std::size_t i) const { return memory_.position(i); }
 
   /// The cases (agents/learned_state.h); load() replaces the memory.
   void save(std::ostream& out) const;
@@ -156,11 +155,11 @@ class CaseBased {
   void load(std::istream& in);
 
   /// Values, case after case: Q_i, then Q_i1 .. Q_iN (feature i (N+1) + j).
-  std::vector<double>& values() { return values_; }
+  std::vector<double>& values() { return memory_.values(); }
   /// Values, case after case, as values().
-  const std::vector<double>& values() const { return values_; }
+  const std::vector<double>& values() const { return memory_.values(); }
   /// The current eligibility traces, by value index i (N+1) + j.
-  const ActiveTraces& traces() const { return traces_; }
+  const ActiveTraces& traces() const { return memory_.traces(); }
   /// The parameters it was built with.
   const CaseBasedParameters& parameters() const { return parameters_; }
   /// sigma_min(M): d^x >= sigma_min |dx|.
@@ -170,13 +169,14 @@ class CaseBased {
   double state_distance2(const double* c, const double* z) const;  ///< (d^x)^2
   /// w^u_j(u) = K^u(d^u_j) / sum_l K^u(d^u_l), u in search coordinates.
   void action_weights(double u, double* w) const;
-  /// near_ = the cases within radius2 (on d^x) of z, in index order.
-  void gather(const double* z, double radius2);
-  /// A = sum w^x_i Q_i and B_j = sum w^x_i Q_ij (into b) over near_; false
-  /// if near_ is empty.
-  bool blend(double& a, double* b) const;
+  /// The cases within radius2 (on d^x) of z, in index order.
+  const std::vector<Neighbour>& gather(const double* z, double radius2);
+  /// A = sum w^x_i Q_i and B_j = sum w^x_i Q_ij (into b) over the
+  /// neighbours; false if there is none (or their weights vanish).
+  bool blend(const std::vector<Neighbour>& near, double& a, double* b) const;
   double combine(double a, const double* b, const double* w) const;
-  std::uint32_t append(const double* z, double q, const double* qa);
+  /// z_ = the search coordinates of `state` (the action part at its lower end).
+  void map_state(const double* state);
 
   CaseBasedParameters parameters_;
   std::vector<VariableRange> ranges_;
@@ -188,21 +188,14 @@ class CaseBased {
   double radius_k2_, radius_d2_;
   std::vector<double> metric_;  ///< S x S row-major; empty: identity
   double sigma_min_ = 1.0;
-  std::optional<NeighbourGrid> grid_;
   std::vector<double> candidates_;          ///< approximator coordinates
   std::vector<double> action_positions_;    ///< u_j, approximator coordinates
   std::vector<double> action_search_;       ///< u_j, search coordinates
   std::vector<double> candidate_weights_;   ///< w^u_j(candidate c), C x N
-  std::vector<double> coords_;              ///< case states, S per case (search coordinates)
-  std::vector<double> values_;              ///< stride_ per case
-  std::size_t num_cases_ = 0;
-  ActiveTraces traces_;
-  std::size_t cases_refused_ = 0;
+  CaseMemory memory_;                       ///< cases at states (search coordinates), stride_ values each
   std::vector<double> z_;        ///< S + 1
   std::vector<double> b_;        ///< N
   std::vector<double> wu_;       ///< N
-  std::vector<double> scratch_;  ///< N
-  std::vector<Neighbour> near_;
   std::vector<double> weights_;
 };
 

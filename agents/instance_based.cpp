@@ -1,8 +1,6 @@
 #include "agents/instance_based.h"
 
-#include "agents/learned_state.h"
 #include "agents/state_action_space.h"
-#include "rlinterface/format_number.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,22 +10,8 @@
 
 namespace rli {
 
-namespace {
-
-constexpr std::size_t kInitialReserve = 4096;  // cases reserved up front
-constexpr std::size_t kMaxCasesLimit = 100000000;
-
-[[noreturn]] void bad(const std::string& name, const std::string& value, const std::string& accepted) {
-  throw std::invalid_argument(name + " = " + value + " is out of range; accepted: " + accepted);
-}
-
-}  // namespace
-
 void InstanceBasedParameters::validate() const {
-  if (!(tau_d > 0.0) || !std::isfinite(tau_d)) bad("tau_d", format_number(tau_d), "tau_d > 0");
-  if (!(tau_k > 0.0) || !std::isfinite(tau_k)) bad("tau_k", format_number(tau_k), "tau_k > 0");
-  if (max_cases < 1 || max_cases > kMaxCasesLimit)
-    bad("max_cases", std::to_string(max_cases), "1 to " + std::to_string(kMaxCasesLimit));
+  validate_memory_parameters({{"tau_d", tau_d}, {"tau_k", tau_k}}, max_cases);
 }
 
 InstanceBasedParameters InstanceBasedParameters::paper_text() { return text_reading(InstanceBasedParameters{}); }
@@ -58,7 +42,9 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
   // The grid indexes the state variables only: one lookup then serves
   // every candidate action of the one-step search (a grid over the whole
   // point, tried too, was slower: doc/MEMORY_BASED.md).
-  if (parameters_.search == NeighbourSearch::grid) grid_.emplace(radius, space_.grid_axes(state_size_));
+  std::optional<NeighbourGrid> grid;
+  if (parameters_.search == NeighbourSearch::grid) grid.emplace(radius, space_.grid_axes(state_size_));
+  memory_ = CaseMemory(dims_, 1, parameters_.max_cases, std::move(grid));
 
   // The candidates' action parts in search coordinates.
   z_.assign(dims_, 0.0);
@@ -73,12 +59,6 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
                        std::is_sorted(candidate_actions_.begin(), candidate_actions_.end());
   sum_w_.assign(num_candidates_, 0.0);
   sum_wq_.assign(num_candidates_, 0.0);
-
-  const std::size_t reserve = std::min(parameters_.max_cases, kInitialReserve);
-  coords_.reserve(reserve * dims_);
-  values_.reserve(reserve);
-  if (grid_) grid_->reserve(reserve);
-  near_.reserve(256);
   weights_.reserve(256);
 }
 
@@ -102,31 +82,27 @@ double InstanceBased::full_distance2(const double* c, const double* z, double st
   return d2;
 }
 
-void InstanceBased::gather(const double* z, double radius2, bool state_only) {
-  near_.clear();
-  for_each_candidate_case(grid_, static_cast<std::uint32_t>(values_.size()), z, [&](std::uint32_t i) {
-    const double* c = &coords_[i * dims_];
-    const double ds2 = state_distance2(c, z);
-    const double d2 = state_only ? ds2 : full_distance2(c, z, ds2);
-    if (d2 <= radius2) near_.push_back({i, d2});
+const std::vector<Neighbour>& InstanceBased::gather(const double* z, double radius2, bool state_only) {
+  if (state_only) return memory_.gather(z, radius2, [&](const double* c, const double* q) { return state_distance2(c, q); });
+  return memory_.gather(z, radius2, [&](const double* c, const double* q) {
+    return full_distance2(c, q, state_distance2(c, q));
   });
-  if (grid_) sort_by_index(near_);
 }
 
-double InstanceBased::value_at(const double* z) {
-  gather(z, radius_k2_, /*state_only=*/false);  // NN_q, eq. 13
+double InstanceBased::weighted_mean(const std::vector<Neighbour>& near) const {
+  const std::vector<double>& values = memory_.values();
   double sum_w = 0.0, sum_wq = 0.0;
-  for (const Neighbour& n : near_) {
+  for (const Neighbour& n : near) {
     const double w = kernel_(n.d2);
     sum_w += w;
-    sum_wq += w * values_[n.id];
+    sum_wq += w * values[n.id];
   }
   return sum_w > 0.0 ? sum_wq / sum_w : 0.0;  // eq. 14; no neighbour: 0
 }
 
 double InstanceBased::value(const double* point) {
   space_.map(point, z_.data());
-  return value_at(z_.data());
+  return weighted_mean(gather(z_.data(), radius_k2_, /*state_only=*/false));  // NN_q, eq. 13
 }
 
 void InstanceBased::evaluate_candidates(const double* state, double* q) {
@@ -136,7 +112,8 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
   std::copy_n(state, state_size_, z_.data());
   for (std::size_t k = state_size_; k < dims_; ++k) z_[k] = ranges_[k].lo;
   space_.map(z_.data(), z_.data());
-  gather(z_.data(), radius_k2_, /*state_only=*/true);
+  const std::vector<Neighbour>& near = gather(z_.data(), radius_k2_, /*state_only=*/true);
+  const std::vector<double>& values = memory_.values();
   if (sorted_candidates_) {
     // Case by case (in index order, so every candidate's sums are added in
     // the same order as value() adds them), visiting only the candidates
@@ -145,8 +122,8 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
     std::fill(sum_wq_.begin(), sum_wq_.end(), 0.0);
     const double* cand = candidate_actions_.data();
     const double* cand_end = cand + num_candidates_;
-    for (const Neighbour& n : near_) {
-      const double* c_point = &coords_[n.id * dims_];
+    for (const Neighbour& n : near) {
+      const double* c_point = memory_.position(n.id);
       const double reach = std::sqrt(std::max(0.0, radius_k2_ - n.d2)) * (1.0 + 1e-12) + 1e-300;
       const double u = c_point[state_size_];
       const auto first = static_cast<std::size_t>(std::lower_bound(cand, cand_end, u - reach) - cand);
@@ -157,7 +134,7 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
         if (d2 <= radius_k2_) {  // eq. 13
           const double w = kernel_(d2);
           sum_w_[c] += w;
-          sum_wq_[c] += w * values_[n.id];
+          sum_wq_[c] += w * values[n.id];
         }
       }
     }
@@ -167,12 +144,12 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
   for (std::size_t c = 0; c < num_candidates_; ++c) {
     std::copy_n(&candidate_actions_[c * A], A, &z_[state_size_]);
     double sum_w = 0.0, sum_wq = 0.0;
-    for (const Neighbour& n : near_) {
-      const double d2 = full_distance2(&coords_[n.id * dims_], z_.data(), n.d2);
+    for (const Neighbour& n : near) {
+      const double d2 = full_distance2(memory_.position(n.id), z_.data(), n.d2);
       if (d2 <= radius_k2_) {  // eq. 13
         const double w = kernel_(d2);
         sum_w += w;
-        sum_wq += w * values_[n.id];
+        sum_wq += w * values[n.id];
       }
     }
     q[c] = sum_w > 0.0 ? sum_wq / sum_w : 0.0;  // eq. 14
@@ -189,97 +166,44 @@ void InstanceBased::evaluate_candidates_naive(const double* state, double* q) {
   }
 }
 
-std::uint32_t InstanceBased::append(const double* z, double q) {
-  const auto id = static_cast<std::uint32_t>(values_.size());
-  coords_.insert(coords_.end(), z, z + dims_);
-  values_.push_back(q);
-  if (grid_) grid_->insert(z);
-  traces_.resize(values_.size());
-  return id;
-}
+void InstanceBased::save(std::ostream& out) const { memory_.save(out, "instance_based", {dims_}); }
 
-void InstanceBased::save(std::ostream& out) const {
-  out << "instance_based " << values_.size() << ' ' << dims_ << '\n';
-  learned_state::write_values(out, coords_);
-  learned_state::write_values(out, values_);
-}
-
-void InstanceBased::load(std::istream& in) {
-  const auto n = learned_state::read_header(in, "instance_based", 2);
-  if (n[1] != dims_) throw std::runtime_error("agent file: instance-based cases of another dimension");
-  if (n[0] > parameters_.max_cases) throw std::runtime_error("agent file: more cases than max_cases");
-  const auto coords = learned_state::read_values(in, n[0] * dims_, "the instance-based cases");
-  const auto values = learned_state::read_values(in, n[0], "the instance-based values");
-  coords_.clear();
-  values_.clear();
-  traces_.clear();
-  if (grid_) grid_->clear();
-  for (std::size_t i = 0; i < n[0]; ++i) append(&coords[i * dims_], values[i]);
-}
+void InstanceBased::load(std::istream& in) { memory_.load(in, "instance_based", {dims_}, "instance-based"); }
 
 std::uint32_t InstanceBased::add_case(const double* point, double q) {
   if (memory_full()) throw std::length_error("instance-based: memory is full (max_cases)");
   std::vector<double> z(dims_);
   space_.map(point, z.data());
-  return append(z.data(), q);
+  return memory_.append(z.data(), &q);
 }
 
 void InstanceBased::neighbours(const double* point, std::vector<std::uint32_t>& out) {
   out.clear();
   space_.map(point, z_.data());
-  gather(z_.data(), radius_k2_, /*state_only=*/false);
-  for (const Neighbour& n : near_) out.push_back(n.id);
+  for (const Neighbour& n : gather(z_.data(), radius_k2_, /*state_only=*/false)) out.push_back(n.id);
 }
 
 void InstanceBased::visit(const double* point, double decay, double cutoff) {
-  traces_.decay(decay, cutoff);  // e <- lambda gamma e (eq. 16, "otherwise")
   space_.map(point, z_.data());
-  const double* z = z_.data();
-
-  // The cases within max(tau_k, tau_d): enough to decide d_min > tau_d.
-  gather(z, std::max(radius_k2_, radius_d2_), /*state_only=*/false);
-  double nearest2 = std::numeric_limits<double>::infinity();
-  for (const Neighbour& n : near_) nearest2 = std::min(nearest2, n.d2);
-  // Keep NN(point) = the cases within tau_k (eq. 13).
-  std::size_t kept = 0;
-  for (const Neighbour& n : near_)
-    if (n.d2 <= radius_k2_) near_[kept++] = n;
-  near_.resize(kept);
-
-  // Case addition criterion: d_min > tau_d (section 3.3.3).
-  if (nearest2 > radius_d2_) {
-    if (memory_full()) {
-      ++cases_refused_;
-    } else {
-      double q0 = 0.0;
-      if (parameters_.initial_value == NewCaseValue::estimate) {  // eq. 14 at the new case's position
-        double sum_w = 0.0, sum_wq = 0.0;
-        for (const Neighbour& n : near_) {
-          const double w = kernel_(n.d2);
-          sum_w += w;
-          sum_wq += w * values_[n.id];
-        }
-        q0 = sum_w > 0.0 ? sum_wq / sum_w : 0.0;
-      }
-      const std::uint32_t id = append(z, q0);
-      if (parameters_.addition == CaseAddition::before) near_.push_back({id, 0.0});  // the largest index: order kept
-    }
-  }
+  // Decay, NN(point) within tau_k (eq. 13), and a new case when d_min > tau_d;
+  // it starts at 0 or at eq. 14's estimate there.
+  const bool estimate = parameters_.initial_value == NewCaseValue::estimate;
+  const std::vector<Neighbour>& near = memory_.visit(
+      z_.data(), decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+      [&](const double* c, const double* q) { return full_distance2(c, q, state_distance2(c, q)); },
+      [&](const std::vector<Neighbour>& nn, double* q0) {
+        if (estimate) q0[0] = weighted_mean(nn);
+      });
 
   // Replacing traces on NN(point): e_i = K(d_i) / sum_j K(d_j) (eq. 16).
-  const std::size_t n = near_.size();
+  const std::size_t n = near.size();
   weights_.resize(n);
   double sum_w = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
-    weights_[j] = kernel_(near_[j].d2);
+    weights_[j] = kernel_(near[j].d2);
     sum_w += weights_[j];
   }
-  for (std::size_t j = 0; j < n; ++j) {
-    const double e = weights_[j] / sum_w;
-    const std::uint32_t i = near_[j].id;
-    // A trace below the cut-off is dropped, as decay() does.
-    if (e >= cutoff || traces_.get(i) != 0.0) traces_.replace(i, e);
-  }
+  for (std::size_t j = 0; j < n; ++j) memory_.replace_trace(near[j].id, weights_[j] / sum_w, cutoff);
 }
 
 }  // namespace rli

@@ -37,9 +37,8 @@
 #include <string>
 #include <vector>
 
-#include "agents/active_traces.h"
+#include "agents/case_memory.h"
 #include "agents/memory_kernel.h"
-#include "agents/neighbour_grid.h"
 #include "rlinterface/variable_range.h"
 
 namespace rli {
@@ -90,7 +89,7 @@ class InstanceBased {
   /// Number of candidate actions of the one-step search.
   std::size_t num_candidates() const { return num_candidates_; }
   /// Number of cases in memory.
-  std::size_t num_cases() const { return values_.size(); }
+  std::size_t num_cases() const { return memory_.num_cases(); }
   /// Variables per state-action point: the state variables, then the action variables.
   std::size_t point_size() const { return dims_; }
   /// Number of state variables.
@@ -104,25 +103,25 @@ class InstanceBased {
   void evaluate_candidates_naive(const double* state, double* q);
 
   /// Clears the eligibility traces (the start of a trial).
-  void begin_trial() { traces_.clear(); }
+  void begin_trial() { memory_.begin_trial(); }
   /// e <- decay e (below cutoff dropped); a case at `point` if its nearest
   /// case is farther than tau_d; replacing traces on NN(point) (eq.\ 16).
   void visit(const double* point, double decay, double cutoff);
   /// Q_i += step e_i (eq. 15), step = alpha delta.
-  void update(double step) { traces_.add_to(values_, step); }
+  void update(double step) { memory_.update(step); }
 
   // Memory.
   /// max_cases cases are stored: visit() adds no more.
-  bool memory_full() const { return values_.size() >= parameters_.max_cases; }
+  bool memory_full() const { return memory_.full(); }
   /// Visits that wanted a new case while the memory was full.
-  std::size_t cases_refused() const { return cases_refused_; }
+  std::size_t cases_refused() const { return memory_.cases_refused(); }
   /// Adds a case at `point` (approximator coordinates) with value q, whatever
   /// tau_d says; returns its index, or throws std::length_error when full.
   std::uint32_t add_case(const double* point, double q);
   /// The cases within tau_k of `point`, by index (ascending).
   void neighbours(const double* point, std::vector<std::uint32_t>& out);
   /// Case i's point in search coordinates (scaled, wrapped).
-  const double* case_coordinates(std::size_t i) const { return &coords_[i * dims_]; }
+  const double* case_coordinates(std::size_t i) const { return memory_.position(i); }
 
   /// The cases (agents/learned_state.h); load() replaces the memory.
   void save(std::ostream& out) const;
@@ -131,22 +130,21 @@ class InstanceBased {
   void load(std::istream& in);
 
   /// The cases' values Q_i, by index.
-  std::vector<double>& values() { return values_; }
+  std::vector<double>& values() { return memory_.values(); }
   /// The cases' values Q_i, by index.
-  const std::vector<double>& values() const { return values_; }
+  const std::vector<double>& values() const { return memory_.values(); }
   /// The current eligibility traces, by case index.
-  const ActiveTraces& traces() const { return traces_; }
+  const ActiveTraces& traces() const { return memory_.traces(); }
   /// The parameters it was built with.
   const InstanceBasedParameters& parameters() const { return parameters_; }
 
  private:
   double state_distance2(const double* c, const double* z) const;
   double full_distance2(const double* c, const double* z, double state_d2) const;
-  /// near_ = the cases within radius2 of z (whole point, or its state part
-  /// only), in index order.
-  void gather(const double* z, double radius2, bool state_only);
-  double value_at(const double* z);  ///< z in search coordinates
-  std::uint32_t append(const double* z, double q);
+  /// The cases within radius2 of z (whole point, or its state part only), in index order.
+  const std::vector<Neighbour>& gather(const double* z, double radius2, bool state_only);
+  /// Eq. 14 over the given neighbours: their kernel-weighted mean value (0 for none).
+  double weighted_mean(const std::vector<Neighbour>& near) const;
 
   InstanceBasedParameters parameters_;
   std::vector<VariableRange> ranges_;
@@ -155,16 +153,11 @@ class InstanceBased {
   SearchCoordinates space_;
   GaussianKernel kernel_;
   double radius_k2_, radius_d2_;       ///< squared radii of tau_k and tau_d
-  std::optional<NeighbourGrid> grid_;  ///< empty for the brute-force search
   std::vector<double> candidates_;         ///< candidates' action parts, approximator coordinates
   std::vector<double> candidate_actions_;  ///< the same in search coordinates
-  std::vector<double> coords_;             ///< case points, dims_ per case
-  std::vector<double> values_;             ///< Q_i
-  ActiveTraces traces_;
-  std::size_t cases_refused_ = 0;
+  CaseMemory memory_;                      ///< cases at joint points, one value Q_i each
   /// Scratch, reused every call (no allocation in steady state).
   std::vector<double> z_;
-  std::vector<Neighbour> near_;
   std::vector<double> weights_;
   std::vector<double> sum_w_, sum_wq_;  ///< per candidate, for the one-step search
   bool sorted_candidates_ = false;              ///< one action variable, candidates ascending

@@ -5,6 +5,7 @@ function(rli_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} Boost::unit_test_framework rli_build_options)
   target_compile_definitions(${T_NAME} PRIVATE BOOST_TEST_DYN_LINK)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/test)  # support/
   add_test(NAME ${T_NAME} COMMAND ${T_NAME})
   if(T_LABELS)
     set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
@@ -30,6 +31,7 @@ rli_add_test(NAME test_agent_conformance SOURCES ${T}/test_agent_conformance.cpp
 # (doc/MEMORY_BASED.md, "neighbour search").
 add_executable(bench_memory_search ${T}/bench_memory_search.cpp)
 target_link_libraries(bench_memory_search PRIVATE rli::agents rli::environments rli_build_options)
+target_include_directories(bench_memory_search PRIVATE ${T})
 
 # The package as a user sees it: installed and found with find_package, and
 # as an add_subdirectory subproject (test/package/).

@@ -18,16 +18,11 @@
 #include "environments/double_integrator.h"
 #include "environments/pendulum.h"
 #include "rlinterface/simulation.h"
+#include "support/test_support.h"
 
 namespace {
 
-class CostSimulation final : public rli::Simulation {
- public:
-  void collect_data(const rli::Sensation&, const rli::Action&, const rli::Sensation*, double r) override {
-    cost -= r;
-  }
-  double cost = 0.0;
-};
+using rli::test_support::CostSimulation;
 
 struct Workload {
   std::string name;

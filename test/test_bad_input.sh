@@ -4,13 +4,7 @@
 # leaves no output behind (no trials.csv, summary.json, replications/ or
 # temporary files; not even the output folder).
 # Usage: test_bad_input.sh DOUBLE_INTEGRATOR_CMAC
-set -u
-main=$1
-name=$(basename "$main")
-work=$(mktemp -d "${TMPDIR:-/tmp}/rli_bad_input.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-failures=0
+source "$(dirname "$0")/support/shell_test.sh" bad-input "$1"
 
 # expect STATUS REGEX ARGS...: run the main with -o out plus ARGS (short runs).
 expect() {
@@ -194,8 +188,4 @@ else
   failures=$((failures + 1))
 fi
 
-if [[ $failures -gt 0 ]]; then
-  echo "$failures bad-input checks failed"
-  exit 1
-fi
-echo "all bad-input checks passed"
+finish

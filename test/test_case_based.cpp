@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE case_based
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <vector>
 
@@ -12,24 +13,16 @@
 #include "agents/case_based.h"
 #include "agents/skewing.h"
 #include "rlinterface/random.h"
+#include "support/test_support.h"
 
 namespace tt = boost::test_tools;
 
 namespace {
 
-const double kPi = 3.14159265358979323846;
-
-std::vector<rli::VariableRange> double_integrator_ranges() {
-  return {{"p", -1.0, 1.0, false}, {"v", -1.0, 1.0, false}, {"a", -1.0, 1.0, false}};
-}
-
-std::vector<rli::VariableRange> pendulum_ranges() {
-  return {{"theta", -kPi, kPi, true}, {"omega", -2.0 * kPi, 2.0 * kPi, false}, {"alpha", -3.0, 3.0, false}};
-}
-
-std::vector<double> candidates(double lo = -1.0, double hi = 1.0) {
-  return rli::candidate_actions(25, lo, hi, rli::ActionPlacement::midpoints);
-}
+const double kPi = std::numbers::pi;
+using rli::test_support::candidates;
+using rli::test_support::double_integrator_ranges;
+using rli::test_support::pendulum_ranges;
 
 rli::CaseBased make(rli::CaseBasedParameters p = rli::CaseBasedParameters::paper_text()) {
   return rli::CaseBased(p, double_integrator_ranges(), 2, candidates());

@@ -3,18 +3,7 @@
 # resumes to the same agent file; a changed byte, a hand edit or a replaced
 # --load-agent file is refused; CRLF line ends are read.
 # Usage: test_checkpoints.sh DOUBLE_INTEGRATOR_CMAC
-set -u
-main=$1
-name=$(basename "$main")
-work=$(mktemp -d "${TMPDIR:-/tmp}/rli_checkpoints.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-failures=0
-ok() { echo "ok   $*"; }
-bad() {
-  echo "FAIL $*"
-  failures=$((failures + 1))
-}
+source "$(dirname "$0")/support/shell_test.sh" checkpoint "$1"
 args=(--replications 20 --trials 200 --threads 1)
 
 # interrupt OUT ARGS...: start a run, SIGINT it once 3 replications are kept.
@@ -132,8 +121,4 @@ rc=$?
 "$main" "${args[@]}" --load-agent ref_agents.txt -o F >/dev/null 2>&1
 [[ $rc -eq 0 ]] && cmp -s <(grep -v '^#' E/trials.csv) <(grep -v '^#' F/trials.csv) && ok "[CRLF agent file] read" || bad "[CRLF agent file] exit $rc: $(grep -a error: E.err)"
 
-if [[ $failures -gt 0 ]]; then
-  echo "$failures checkpoint checks failed"
-  exit 1
-fi
-echo "all checkpoint checks passed"
+finish

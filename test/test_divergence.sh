@@ -3,16 +3,7 @@
 # stop with a message naming configuration, replication and trial, the main
 # exits 1, summary.json counts them and never averages NaN.
 # Usage: test_divergence.sh DOUBLE_INTEGRATOR_CMAC
-set -u
-main=$1
-name=$(basename "$main")
-work=$(mktemp -d "${TMPDIR:-/tmp}/rli_divergence.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+source "$(dirname "$0")/support/shell_test.sh" divergence "$1"
 
 # Every replication diverges.
 "$main" --replications 3 --trials 50 --sarsa.alpha 1e6 -o all >all.out 2>all.err

@@ -3,18 +3,7 @@
 # worker threads, a closed standard output, a rerun into a folder of an
 # earlier run, stale temporaries of a killed run, Ctrl-C during a long trial.
 # Usage: test_hostile.sh DOUBLE_INTEGRATOR_CMAC
-set -u
-main=$1
-name=$(basename "$main")
-work=$(mktemp -d "${TMPDIR:-/tmp}/rli_hostile.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-failures=0
-ok() { echo "ok   $*"; }
-bad() {
-  echo "FAIL $*"
-  failures=$((failures + 1))
-}
+source "$(dirname "$0")/support/shell_test.sh" hostile-environment "$1"
 short=(--replications 4 --trials 3)
 
 # A dead process id: stale temporaries carry one.
@@ -156,8 +145,4 @@ wait "$pid"
 rc=$?
 [[ $rc -eq 130 ]] && ok "[second Ctrl-C] exit 130" || bad "[second Ctrl-C] exit $rc, expected 130"
 
-if [[ $failures -gt 0 ]]; then
-  echo "$failures hostile-environment checks failed"
-  exit 1
-fi
-echo "all hostile-environment checks passed"
+finish

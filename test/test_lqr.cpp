@@ -5,6 +5,7 @@
 #include "agents/lqr_agent.h"
 #include "environments/double_integrator.h"
 #include "rlinterface/simulation.h"
+#include "support/test_support.h"
 
 namespace tt = boost::test_tools;
 
@@ -39,13 +40,7 @@ BOOST_AUTO_TEST_CASE(riccati_in_the_papers_state_order_and_a_random_system) {
 }
 
 namespace {
-class CostSimulation final : public rli::Simulation {
- public:
-  void collect_data(const rli::Sensation&, const rli::Action&, const rli::Sensation*, double r) override {
-    cost -= r;
-  }
-  double cost = 0.0;
-};
+using rli::test_support::CostSimulation;
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(lqr_trial_costs_1_4293_in_the_simulator) {

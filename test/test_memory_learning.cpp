@@ -32,6 +32,7 @@
 #include "agents/skewing.h"
 #include "environments/double_integrator.h"
 #include "rlinterface/simulation.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -40,13 +41,7 @@ constexpr int kTrials = 50;
 constexpr int kMaxSteps = 200;
 constexpr int kLastTrials = 10;
 
-class CostSimulation final : public rli::Simulation {
- public:
-  void collect_data(const rli::Sensation&, const rli::Action&, const rli::Sensation*, double r) override {
-    cost -= r;
-  }
-  double cost = 0.0;
-};
+using rli::test_support::CostSimulation;
 
 struct Run {
   std::vector<double> cost;  // per trial

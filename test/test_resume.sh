@@ -3,17 +3,8 @@
 # with the same trials.csv (byte for byte) and summary.json (but for the wall
 # time, the date and the output folder) as an uninterrupted run.
 # Usage: test_resume.sh PENDULUM_CMAC
-set -u
-main=$1
-name=$(basename "$main")
-work=$(mktemp -d "${TMPDIR:-/tmp}/rli_resume.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
+source "$(dirname "$0")/support/shell_test.sh" resume "$1"
 args=(--replications 60 --threads 1)
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
 
 # wait_for_files DIR N PID: until DIR holds N replication files or PID ends.
 wait_for_files() {
