@@ -103,8 +103,10 @@ echo "ok: interrupted after $kept jobs (exit 130), resumed to the same bytes"
 "$sweep" "${args[@]}" --results K >/dev/null 2>&1 &
 pid=$!
 wait_for_jobs K 4 $pid || fail "no job finished before the sweep ended"
-kill -KILL $pid
-{ wait $pid; } 2>/dev/null
+{
+  kill -KILL $pid
+  wait $pid
+} 2>/dev/null  # no "Killed" notice
 printf 'job 5 3 0123' >>K/jobs.journal
 "$sweep" "${args[@]}" --results K --resume >k.out 2>k.err || fail "resume after SIGKILL failed: $(tail -2 k.err)"
 grep -q "^sweep: resuming: .* (1 damaged lines ignored)$" k.err || fail "the torn line was not reported: $(cat k.err)"

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <sched.h>
 #include <unistd.h>
 
 #include "experiments/lib/checkpoint.h"
@@ -34,6 +35,16 @@ namespace fs = std::filesystem;
 namespace rli::sweep {
 
 namespace {
+
+// The cores this process may run on: all of them when started by hand, the
+// one it is bound to under mpirun's default binding (a second thread there
+// would only share it), those of the allocation under Slurm.
+int usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+  return resolve_threads(0);
+}
 
 // Options a grid may not sweep: they decide how the sweep runs, not what it computes.
 const std::set<std::string> not_sweepable = {"threads", "replications"};
@@ -122,7 +133,9 @@ constexpr const char* usage_text =
 void print_help(const po::options_description& sweep_options, ExperimentConfig& c) {
   std::cout << sweep_options << "\n"
             << "Every option below is a fixed override of the base configuration (command line wins over\n"
-               "--config), and each can be a --grid axis (except threads and replications).\n\n"
+               "--config), and each can be a --grid axis (except threads and replications). --threads is the\n"
+               "number of worker threads of each process; 0: one per core the process may run on (all of them\n"
+               "started by hand, the one it is bound to under mpirun's default binding).\n\n"
             << experiment_options(c) << "\n";
 }
 
@@ -370,7 +383,7 @@ int sweep_main(int argc, char* argv[], const std::string& program, Transport* tr
     if (setup_error) std::rethrow_exception(setup_error);
 
     const std::size_t n = plan.configs.size();
-    const int threads = plan.base.threads > 0 ? plan.base.threads : processes > 1 ? 1 : resolve_threads(0);
+    const int threads = plan.base.threads > 0 ? plan.base.threads : usable_cores();
     JobRunner run = [&plan](const Job& job, const std::atomic<bool>& stop) -> std::optional<JobRecord> {
       const auto t0 = std::chrono::steady_clock::now();
       const auto k = static_cast<std::size_t>(job.configuration);
