@@ -54,7 +54,9 @@ int main(int argc, char* argv[]) {
         ("seed", po::value(&seed)->default_value(seed), "base seed (replication r uses the stream (seed, r))")
         ("threads", po::value(&threads)->default_value(threads), "worker threads, 0 = all cores (results do not depend on it)")
         ("quick", po::bool_switch(&quick), "smoke run: 2 replications, 10 trials per configuration")
-        ("only", po::value(&only)->default_value(only), "run only configurations whose id contains this text")
+        ("only", po::value(&only)->default_value(only),
+         "run only configurations whose id contains this text, and the optimum (<environment>/optimal) of "
+         "their environments")
         ("no-figures", po::bool_switch(&no_figures), "write the report without calling gnuplot")
         ("resume", po::bool_switch(&resume),
          "continue an interrupted run: keep the configurations it finished (same options)");

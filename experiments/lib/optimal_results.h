@@ -6,6 +6,7 @@
 // cost ratio of every learning configuration to the optimum of its task.
 
 #include <filesystem>
+#include <map>
 #include <ostream>
 #include <string>
 #include <nlohmann/json.hpp>

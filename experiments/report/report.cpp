@@ -394,7 +394,7 @@ void write_report(const fs::path& results_dir, const ReportOptions& options) {
   for (const ConfigurationResult& c : run.configurations) {
     if (c.approximator == "optimal")
       references.push_back(
-          {.environment = c.environment, .cost = c.cost.mean, .title = "optimum, dynamic programming (ours)"});
+          {.environment = c.environment, .cost = c.cost.mean, .title = "DP optimum (ours)"});
   }
   for (const auto& [id, a] : analyses) {
     if (a.result->approximator != "lqr" && a.result->approximator != "optimal") learners.emplace(id, a);
