@@ -24,6 +24,7 @@ rli_add_test(NAME test_sarsa SOURCES ${T}/test_sarsa.cpp LIBS rli::agents)
 rli_add_test(NAME test_neighbour_grid SOURCES ${T}/test_neighbour_grid.cpp LIBS rli::agents)
 rli_add_test(NAME test_instance_based SOURCES ${T}/test_instance_based.cpp LIBS rli::agents)
 rli_add_test(NAME test_case_based SOURCES ${T}/test_case_based.cpp LIBS rli::agents)
+rli_add_test(NAME test_case_memory SOURCES ${T}/test_case_memory.cpp LIBS rli::agents)
 rli_add_test(NAME test_memory_learning SOURCES ${T}/test_memory_learning.cpp LIBS rli::agents rli::environments)
 rli_add_test(NAME test_agent_conformance SOURCES ${T}/test_agent_conformance.cpp
   LIBS rli::agents rli::environments rli::testing)
@@ -55,7 +56,7 @@ rli_add_test(NAME test_runner SOURCES ${T}/test_runner.cpp LIBS rli::experiments
 rli_add_test(NAME test_agent_file SOURCES ${T}/test_agent_file.cpp LIBS rli::experiments)
 rli_add_test(NAME test_memory_agents SOURCES ${T}/test_memory_agents.cpp LIBS rli::experiments)
 rli_add_test(NAME test_registry SOURCES ${T}/test_registry.cpp LIBS rli::experiments)
-rli_add_test(NAME test_sweep_grid SOURCES ${T}/test_sweep_grid.cpp LIBS rli::experiments)
+rli_add_test(NAME test_text SOURCES ${T}/test_text.cpp LIBS rli::experiments)
 # The dynamic-programming optimum against the Riccati solutions and fixed policies.
 rli_add_test(NAME test_optimal SOURCES ${T}/test_optimal.cpp LIBS rli::experiments)
 add_test(NAME optimal_bad_input COMMAND bash ${T}/test_optimal_bad_input.sh $<TARGET_FILE:optimal>)
