@@ -94,9 +94,20 @@ endif()
 if(RLI_BUILD_EXAMPLES)
   add_subdirectory(doc/examples)
 endif()
+# `make run` needs no test library: without Boost.Test the tests are left out,
+# with a note; RLI_REQUIRE_TESTS (set by `make check`) makes that an error.
+option(RLI_REQUIRE_TESTS "Fail at configure time when the tests cannot be built" OFF)
 if(RLI_BUILD_TESTING AND BUILD_TESTING)
-  find_package(Boost 1.71 REQUIRED COMPONENTS unit_test_framework)
-  add_subdirectory(test)
+  if(RLI_REQUIRE_TESTS)
+    find_package(Boost 1.71 REQUIRED COMPONENTS unit_test_framework)
+  else()
+    find_package(Boost 1.71 QUIET COMPONENTS unit_test_framework)
+  endif()
+  if(TARGET Boost::unit_test_framework)
+    add_subdirectory(test)
+  else()
+    message(STATUS "rli: Boost.Test (libboost-test-dev) not found: the tests are not built; `make check` installs it")
+  endif()
 endif()
 
 # The installed package: cmake --install build --prefix P gives

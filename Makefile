@@ -2,6 +2,7 @@
 #   make            build everything into build/ (Release, -O3)
 #   make check      build and run every test
 #   make run        the main job: reproduce the paper's tables and figures into results/
+#                   (installs and builds only what it needs: the reproduce program)
 #   make bench      the benchmark suite
 #   make check-sanitize   the tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/, warnings as errors)
 #   make install PREFIX=P   install the libraries, headers and the rli CMake package into P
@@ -24,10 +25,17 @@ deps:
 configure: deps
 	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
-check: all
+# Configured again (seconds), so that a folder first configured by `make run`,
+# before the test libraries were installed, gains its tests.
+check: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DRLI_REQUIRE_TESTS=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j$(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
-run: all
+run:
+	@sh .ci/install-deps.sh run
+	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j$(JOBS) --target reproduce
 	$(BUILD)/experiments/reproduce --results $(RESULTS)
 
 bench: all
