@@ -19,6 +19,7 @@ fail() {
 strip() { grep -v -e '"wall_seconds":' -e '"date":' "$1"; }
 same_results() {  # DIR1 DIR2 WHAT
   cmp "$1/sweep.csv" "$2/sweep.csv" || fail "$3: sweep.csv differs"
+  cmp "$1/summary.csv" "$2/summary.csv" || fail "$3: summary.csv differs"
   diff <(strip "$1/summary.json") <(strip "$2/summary.json") >/dev/null || fail "$3: summary.json differs"
 }
 base=(--config "$configs/pendulum_cmac.ini" --skewing nonuniform)
@@ -27,7 +28,7 @@ grid=(--grid sarsa.alpha=0.05,0.1,0.2 --grid sarsa.lambda=0.5,0.9)
 # 1. The grid point equal to the base configuration is the main's run, byte for byte.
 "$sweep" "${base[@]}" --trials 12 "${grid[@]}" --replications 3 --threads 2 --results T2 >t2.out 2>t2.err ||
   fail "sweep failed: $(tail -2 t2.err)"
-for f in sweep.csv summary.json sweep_cost.png sweep_cost.svg jobs.journal; do
+for f in sweep.csv summary.csv summary.json sweep_cost.png sweep_cost.svg jobs.journal; do
   [[ -s T2/$f ]] || fail "no T2/$f"
 done
 "$main" "${base[@]}" --trials 12 --replications 3 -o P >/dev/null 2>&1 || fail "pendulum_cmac failed"
@@ -38,6 +39,9 @@ diff <(grep -v '^#' P/trials.csv | tail -n +2) <(awk -F, '$1 == 2' T2/sweep.csv 
   fail "sweep.csv header: $(grep -v '^#' T2/sweep.csv | head -1)"
 [[ $(grep -v '^#' T2/sweep.csv | tail -n +2 | wc -l) -eq $((6 * 3 * 12)) ]] || fail "sweep.csv rows"
 grep -q '"parameters": {' T2/summary.json || fail "no parameters in summary.json"
+[[ $(head -1 T2/summary.csv) == configuration,sarsa.alpha,sarsa.lambda,replications,report_trial,cost_mean,cost_sd,cost_se,steps_mean,steps_sd,steps_se,first_all_in_bounds_trial,diverged_replications ]] ||
+  fail "summary.csv header: $(head -1 T2/summary.csv)"
+[[ $(wc -l <T2/summary.csv) -eq 7 ]] || fail "summary.csv rows"
 echo "ok: the base configuration's rows are pendulum_cmac's trials.csv"
 
 # 2. One thread gives the same bytes.

@@ -22,6 +22,7 @@ mpirun=("$mpiexec" --oversubscribe)
 strip() { grep -v -e '"wall_seconds":' -e '"date":' "$1"; }
 same_results() {  # DIR1 DIR2 WHAT
   cmp "$1/sweep.csv" "$2/sweep.csv" || fail "$3: sweep.csv differs"
+  cmp "$1/summary.csv" "$2/summary.csv" || fail "$3: summary.csv differs"
   diff <(strip "$1/summary.json") <(strip "$2/summary.json") >/dev/null || fail "$3: summary.json differs"
 }
 common=(--config "$configs/pendulum_cmac.ini" --skewing nonuniform

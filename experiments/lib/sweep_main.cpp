@@ -124,8 +124,9 @@ constexpr const char* usage_text =
     "gives that configuration's trials.csv, and the grid points share their random streams. The results\n"
     "are the same bytes whatever the number of processes or threads.\n"
     "Writes DIR/sweep.csv (configuration, the swept values, replication, trial, steps, cost, cases,\n"
-    "in_bounds), DIR/summary.json (one entry per configuration, with its 'parameters'), the figures\n"
-    "DIR/sweep_cost*.png|svg (a line plot for one axis, a heat map for two), and DIR/jobs.journal, every\n"
+    "in_bounds), DIR/summary.json (one entry per configuration, with its 'parameters'), DIR/summary.csv\n"
+    "(the same figures, one row per configuration), the figures DIR/sweep_cost*.png|svg (a line plot for\n"
+    "one axis, a heat map for two), and DIR/jobs.journal, every\n"
     "finished job as it finishes: an interrupted or killed sweep continues with --resume.\n"
     "Exit status: 0 done, 1 runtime failure, 2 bad command line or configuration, 130 interrupted.\n\n"
     "Sweep";
@@ -259,10 +260,11 @@ void prepare_results(const Plan& plan) {
   }
   // summary.json marks a complete sweep: never left beside an unfinished one.
   fs::remove(dir / "summary.json", ec);
-  remove_stale_temporaries(dir, {"sweep.csv", "summary.json"});
+  remove_stale_temporaries(dir, {"sweep.csv", "summary.csv", "summary.json"});
   if (!plan.resume) {
     fs::remove(journal_path(dir), ec);
     fs::remove(dir / "sweep.csv", ec);
+    fs::remove(dir / "summary.csv", ec);
     remove_sweep_figures(dir);
   }
   if (plan.figures && !report::gnuplot_available("gnuplot"))
@@ -320,6 +322,36 @@ void write_sweep_csv(const Plan& plan, const std::vector<std::vector<Replication
             << (tr.in_bounds ? 1 : 0) << '\n';
       }
     }
+  }
+  file.commit();
+}
+
+// One row per configuration: the swept values and the figures of its
+// summary.json entry at the report trial (an empty field where it has none).
+void write_summary_csv(const Plan& plan, const nlohmann::json& entries) {
+  OutputFile file(plan.results / "summary.csv");
+  auto& out = file.stream();
+  out.precision(10);
+  auto field = [&out](const nlohmann::json& x) {
+    if (x.is_number_integer()) out << ',' << x.get<long long>();
+    else if (x.is_number() && std::isfinite(x.get<double>())) out << ',' << x.get<double>();
+    else out << ',';
+  };
+  out << "configuration";
+  for (const auto& a : plan.axes) out << ',' << csv_field(a.key);
+  out << ",replications,report_trial,cost_mean,cost_sd,cost_se,steps_mean,steps_sd,steps_se,"
+         "first_all_in_bounds_trial,diverged_replications\n";
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const auto& e = entries[k];
+    out << k;
+    for (std::size_t a = 0; a < plan.axes.size(); ++a) out << ',' << csv_field(plan.axes[a].values[plan.points[k][a]]);
+    field(e["replications"]);
+    field(e["report_trial"]);
+    for (const char* block : {"cost", "steps"})
+      for (const char* key : {"mean", "sd", "se"}) field(e[block][key]);
+    field(e["first_all_in_bounds_trial"]);
+    field(e["diverged_replications"]);
+    out << '\n';
   }
   file.commit();
 }
@@ -387,6 +419,10 @@ int sweep_main(int argc, char* argv[], const std::string& program, Transport* tr
     JobRunner run = [&plan](const Job& job, const std::atomic<bool>& stop) -> std::optional<JobRecord> {
       const auto t0 = std::chrono::steady_clock::now();
       const auto k = static_cast<std::size_t>(job.configuration);
+      if (job.configuration < 0 || k >= plan.configs.size() || job.replication < 0)
+        throw std::runtime_error("job (" + std::to_string(job.configuration) + ", " +
+                                 std::to_string(job.replication) + ") is not in this process's grid (processes "
+                                 "with other options or programs?)");
       JobRecord rec;
       rec.job = job;
       rec.hash = plan.hashes[k];
@@ -495,6 +531,7 @@ int sweep_main(int argc, char* argv[], const std::string& program, Transport* tr
       if (entry["diverged_replications"].get<int>() > 0) ++diverged_configurations;
       entries.push_back(std::move(entry));
     }
+    write_summary_csv(plan, entries);
     std::vector<std::string> figures;
     if (plan.figures) {
       FigureRequest request;
@@ -519,8 +556,9 @@ int sweep_main(int argc, char* argv[], const std::string& program, Transport* tr
                     e["diverged_replications"].get<int>() > 0 ? "  DIVERGED replications" : "");
       }
     }
-    std::printf("%s: %zu configurations x %d replications in %.2f s; wrote %s/sweep.csv, %s/summary.json", program.c_str(),
-                n, plan.replications, wall, plan.results.c_str(), plan.results.c_str());
+    std::printf("%s: %zu configurations x %d replications in %.2f s; wrote %s/sweep.csv, %s/summary.csv, "
+                "%s/summary.json", program.c_str(), n, plan.replications, wall, plan.results.c_str(),
+                plan.results.c_str(), plan.results.c_str());
     for (const auto& f : figures) std::printf(", %s/%s.png", plan.results.c_str(), f.c_str());
     std::printf("\n");
     std::fflush(stdout);
