@@ -49,16 +49,18 @@ concept StateActionApproximator = requires(A& a, const A& ca, const double* p, d
   { ca.num_cases() } -> std::convertible_to<std::size_t>;
 };
 
-/// Optionally (the CMAC): a visit of a candidate of the last one-step search
-/// that reuses the search's tiles, and Q at the last visited point from the
-/// tiles the visit stored. Both give exactly what visit(point) and
-/// value(point) give; they only save recomputing the tiles. The order is
-/// the agent's: evaluate_candidates(x), then visit_candidate(c) for one of
-/// its candidates, then visited_value() until the next visit.
+/// Optionally: a visit of a candidate of the last one-step search that reuses
+/// what the search found (the CMAC's tiles, the memory-based approximators'
+/// neighbours of the state), and Q at the last visited point from what the
+/// visit found. Both give exactly what visit(point) and value(point) give;
+/// they only save searching again. The order is the agent's:
+/// evaluate_candidates(x), then visit_candidate(c) for one of its
+/// candidates (update() may come between), then visited_value() until the
+/// next visit. visited_value() may use scratch space, like value().
 template <class A>
-concept ReusesSearch = requires(A& a, const A& ca, std::size_t c, double d) {
+concept ReusesSearch = requires(A& a, std::size_t c, double d) {
   a.visit_candidate(c, d, d);
-  { ca.visited_value() } -> std::convertible_to<double>;
+  { a.visited_value() } -> std::convertible_to<double>;
 };
 
 template <class A>

@@ -101,6 +101,10 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   };
   for (double u : action_positions_) action_search_.push_back(to_search(u));
   b_.assign(actions_, 0.0);
+  visited_wu_.assign(actions_, 0.0);
+  search_z_.assign(S + 1, 0.0);
+  searched_.reserve(256);
+  reuse_search_ = radius_d2_ <= radius_k2_;
   wu_.assign(actions_, 0.0);
   candidate_weights_.resize(candidates_.size() * actions_);
   for (std::size_t c = 0; c < candidates_.size(); ++c)
@@ -147,10 +151,10 @@ const std::vector<Neighbour>& CaseBased::gather(const double* z, double radius2)
   return memory_.gather(z, radius2, [&](const double* c, const double* q) { return state_distance2(c, q); });
 }
 
-void CaseBased::map_state(const double* state) {
-  std::copy_n(state, state_size_, z_.data());
-  z_[state_size_] = ranges_[state_size_].lo;
-  space_.map(z_.data(), z_.data());
+void CaseBased::map_state(const double* state, double* z) const {
+  std::copy_n(state, state_size_, z);
+  z[state_size_] = ranges_[state_size_].lo;
+  space_.map(z, z);
 }
 
 bool CaseBased::blend(const std::vector<Neighbour>& near, double& a, double* b) const {
@@ -185,9 +189,11 @@ double CaseBased::value(const double* point) {
 }
 
 void CaseBased::evaluate_candidates(const double* state, double* q) {
-  map_state(state);
+  map_state(state, search_z_.data());
+  memory_.gather(search_z_.data(), radius_k2_,
+                 [&](const double* c, const double* z) { return state_distance2(c, z); }, searched_);
   double a = 0.0;
-  if (!blend(gather(z_.data(), radius_k2_), a, b_.data())) {  // NN_q, eq. 17: once for all candidates
+  if (!blend(searched_, a, b_.data())) {  // NN_q, eq. 17: once for all candidates
     std::fill_n(q, candidates_.size(), 0.0);
     return;
   }
@@ -211,7 +217,7 @@ void CaseBased::load(std::istream& in) { memory_.load(in, "case_based", {state_s
 std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const double> qa) {
   if (qa.size() != actions_) throw std::invalid_argument("case-based: add_case needs one value per case action");
   if (memory_full()) throw std::length_error("case-based: memory is full (max_cases)");
-  map_state(state);
+  map_state(state, z_.data());
   std::vector<double> v{q};
   v.insert(v.end(), qa.begin(), qa.end());
   return memory_.append(z_.data(), v.data());
@@ -219,25 +225,18 @@ std::uint32_t CaseBased::add_case(const double* state, double q, std::span<const
 
 void CaseBased::neighbours(const double* state, std::vector<std::uint32_t>& out) {
   out.clear();
-  map_state(state);
+  map_state(state, z_.data());
   for (const Neighbour& n : gather(z_.data(), radius_k2_)) out.push_back(n.id);
 }
 
-void CaseBased::visit(const double* point, double decay, double cutoff) {
-  space_.map(point, z_.data());
-  // Decay, NN(x, u) within tau_k^x (eq. 17), and a new case when
-  // d^x_min > tau_d. With initial_value = estimate it starts at Q_i = A,
-  // Q_ij = B_j: alone it reproduces the current estimate (eqs. 18-19) at its
-  // state, for every action (0 without neighbours).
-  const bool estimate = parameters_.initial_value == NewCaseValue::estimate;
-  const std::vector<Neighbour>& near = memory_.visit(
-      z_.data(), decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
-      [&](const double* c, const double* q) { return state_distance2(c, q); },
-      [&](const std::vector<Neighbour>& nn, double* v) {
-        if (estimate) blend(nn, v[0], v + 1);
-      });
+void CaseBased::initial_values(const std::vector<Neighbour>& near, double* v) const {
+  // Q_i = A and Q_ij = B_j: the new case alone reproduces the current
+  // estimate (eqs. 18-19) at its state, for every action (0 without neighbours).
+  if (parameters_.initial_value == NewCaseValue::estimate) blend(near, v[0], v + 1);
+}
 
-  // Replacing traces on NN(x, u).
+void CaseBased::set_traces(const std::vector<Neighbour>& near, const double* wu, double cutoff) {
+  std::copy_n(wu, actions_, visited_wu_.data());
   const std::size_t n = near.size();
   if (n == 0) return;
   weights_.resize(n);
@@ -246,7 +245,6 @@ void CaseBased::visit(const double* point, double decay, double cutoff) {
     weights_[j] = kernel_x_(near[j].d2);
     sum_w += weights_[j];
   }
-  action_weights(z_[state_size_], wu_.data());
   const double rho = parameters_.rho;
   const bool gradient = parameters_.action_trace == ActionTrace::gradient;
   for (std::size_t m = 0; m < n; ++m) {
@@ -254,9 +252,39 @@ void CaseBased::visit(const double* point, double decay, double cutoff) {
     const auto f = static_cast<std::uint32_t>(near[m].id * stride_);
     memory_.replace_trace(f, (1.0 - rho) * wx, cutoff);  // eq. 22
     for (std::size_t j = 0; j < actions_; ++j)
-      memory_.replace_trace(f + 1 + static_cast<std::uint32_t>(j), gradient ? wx * rho * wu_[j] : rho * wu_[j],
+      memory_.replace_trace(f + 1 + static_cast<std::uint32_t>(j), gradient ? wx * rho * wu[j] : rho * wu[j],
                             cutoff);  // eq. 23
   }
+}
+
+void CaseBased::visit(const double* point, double decay, double cutoff) {
+  space_.map(point, z_.data());
+  // Decay, NN(x, u) within tau_k^x (eq. 17), and a new case when d^x_min > tau_d.
+  const std::vector<Neighbour>& near = memory_.visit(
+      z_.data(), decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+      [&](const double* c, const double* q) { return state_distance2(c, q); },
+      [&](const std::vector<Neighbour>& nn, double* v) { initial_values(nn, v); });
+  action_weights(z_[state_size_], wu_.data());
+  set_traces(near, wu_.data(), cutoff);
+}
+
+void CaseBased::visit_candidate(std::size_t c, double decay, double cutoff) {
+  const double* z = search_z_.data();  // the state; the case distance d^x ignores the action
+  auto initial = [&](const std::vector<Neighbour>& nn, double* v) { initial_values(nn, v); };
+  // With tau_d <= tau_k^x the search's neighbours of the state are the visit's.
+  const std::vector<Neighbour>& near =
+      reuse_search_
+          ? memory_.visit_among(searched_, z, decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+                                [](const Neighbour& n) { return n.d2; }, initial)
+          : memory_.visit(z, decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+                          [&](const double* p, const double* q) { return state_distance2(p, q); }, initial);
+  set_traces(near, &candidate_weights_[c * actions_], cutoff);
+}
+
+double CaseBased::visited_value() {
+  double a = 0.0;
+  if (!blend(memory_.visited(), a, b_.data())) return 0.0;
+  return combine(a, b_.data(), visited_wu_.data());
 }
 
 }  // namespace rli

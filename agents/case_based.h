@@ -133,6 +133,11 @@ class CaseBased {
   void begin_trial() { memory_.begin_trial(); }
   /// Decay, case addition on d^x, replacing traces (eqs. 22, 23).
   void visit(const double* point, double decay, double cutoff);
+  /// visit() at (the last evaluate_candidates() state, candidate c), from
+  /// the neighbours that search found (ReusesSearch, approximator.h).
+  void visit_candidate(std::size_t c, double decay, double cutoff);
+  /// Q at the last visited point (eqs. 18-19 over the neighbours the visit found).
+  double visited_value();
   /// Q_i, Q_ij += step e (eqs. 20, 21).
   void update(double step) { memory_.update(step); }
 
@@ -175,8 +180,13 @@ class CaseBased {
   /// neighbours; false if there is none (or their weights vanish).
   bool blend(const std::vector<Neighbour>& near, double& a, double* b) const;
   double combine(double a, const double* b, const double* w) const;
-  /// z_ = the search coordinates of `state` (the action part at its lower end).
-  void map_state(const double* state);
+  /// z = the search coordinates of `state` (the action part at its lower end).
+  void map_state(const double* state, double* z) const;
+  /// A new case's values from the visit's neighbours (initial_value).
+  void initial_values(const std::vector<Neighbour>& near, double* v) const;
+  /// Replacing traces on the visit's neighbours, wu the action weights of
+  /// the visited action (eqs. 22, 23).
+  void set_traces(const std::vector<Neighbour>& near, const double* wu, double cutoff);
 
   CaseBasedParameters parameters_;
   std::vector<VariableRange> ranges_;
@@ -197,6 +207,12 @@ class CaseBased {
   std::vector<double> b_;        ///< N
   std::vector<double> wu_;       ///< N
   std::vector<double> weights_;
+  /// The last one-step search: its state (search coordinates), the state's
+  /// neighbours; the action weights of the last visited action.
+  std::vector<double> search_z_;
+  std::vector<Neighbour> searched_;
+  std::vector<double> visited_wu_;  ///< N
+  bool reuse_search_ = false;       ///< tau_d within tau_k^x: the search's neighbours are the visit's
 };
 
 }  // namespace rli

@@ -35,6 +35,7 @@ CaseMemory::CaseMemory(std::size_t position_size, std::size_t stride, std::size_
   values_.reserve(reserve * stride_);
   if (grid_) grid_->reserve(reserve);
   near_.reserve(256);
+  visited_.reserve(256);
   new_values_.assign(stride_, 0.0);
 }
 
@@ -53,6 +54,7 @@ void CaseMemory::clear() {
   values_.clear();
   num_cases_ = 0;
   traces_.clear();
+  visited_.clear();
   if (grid_) grid_->clear();
 }
 

@@ -87,15 +87,20 @@ class CaseMemory {
   void clear();
 
   /// The cases with distance2(position, z) <= radius2, in index order
-  /// (the sums over them then do not depend on the search).
+  /// (the sums over them then do not depend on the search), into `out`.
   template <class Distance2>
-  const std::vector<Neighbour>& gather(const double* z, double radius2, Distance2&& distance2) {
-    near_.clear();
+  void gather(const double* z, double radius2, Distance2&& distance2, std::vector<Neighbour>& out) const {
+    out.clear();
     for_each_candidate_case(grid_, static_cast<std::uint32_t>(num_cases_), z, [&](std::uint32_t i) {
       const double d2 = distance2(position(i), z);
-      if (d2 <= radius2) near_.push_back({i, d2});
+      if (d2 <= radius2) out.push_back({i, d2});
     });
-    if (grid_) sort_by_index(near_);
+    if (grid_) sort_by_index(out);
+  }
+  /// The same into the memory's own list, returned.
+  template <class Distance2>
+  const std::vector<Neighbour>& gather(const double* z, double radius2, Distance2&& distance2) {
+    gather(z, radius2, distance2, near_);
     return near_;
   }
 
@@ -104,33 +109,39 @@ class CaseMemory {
   /// radius_k2 are found; when none lies within radius_d2 a case is added at
   /// z, its values set by initial(neighbours, values) from the neighbours
   /// (values arrive zeroed), and counted among them with distance 0 when
-  /// `addition` is before. Returns the neighbours, in index order.
+  /// `addition` is before. Returns the neighbours, in index order; they stay
+  /// available as visited() until the next visit.
   template <class Distance2, class Initial>
   const std::vector<Neighbour>& visit(const double* z, double decay, double cutoff, double radius_k2,
                                       double radius_d2, CaseAddition addition, Distance2&& distance2,
                                       Initial&& initial) {
-    traces_.decay(decay, cutoff);  // e <- lambda gamma e (eqs. 16, 22, 23: "otherwise")
     // The cases within max(tau_k, tau_d): enough to decide d_min > tau_d.
-    gather(z, std::max(radius_k2, radius_d2), distance2);
-    double nearest2 = std::numeric_limits<double>::infinity();
-    for (const Neighbour& n : near_) nearest2 = std::min(nearest2, n.d2);
-    std::size_t kept = 0;  // the neighbours: within tau_k (eqs. 13, 17)
-    for (const Neighbour& n : near_)
-      if (n.d2 <= radius_k2) near_[kept++] = n;
-    near_.resize(kept);
-    // Case addition criterion: d_min > tau_d (section 3.3.3).
-    if (nearest2 > radius_d2) {
-      if (full()) {
-        ++cases_refused_;
-      } else {
-        std::fill(new_values_.begin(), new_values_.end(), 0.0);
-        initial(static_cast<const std::vector<Neighbour>&>(near_), new_values_.data());
-        const std::uint32_t id = append(z, new_values_.data());
-        if (addition == CaseAddition::before) near_.push_back({id, 0.0});  // the largest index: order kept
-      }
-    }
-    return near_;
+    gather(z, std::max(radius_k2, radius_d2), distance2, near_);
+    return settle_visit(z, decay, cutoff, radius_k2, radius_d2, addition, initial);
   }
+
+  /// visit() without a search: `found` must hold, in index order, every case
+  /// whose distance to z may be within max(radius_k2, radius_d2) (a superset,
+  /// such as the one-step search's neighbours of the state), and
+  /// distance2_of(neighbour) gives a case's distance to z. The result is the
+  /// one visit() gives, bit for bit.
+  template <class Distance2Of, class Initial>
+  const std::vector<Neighbour>& visit_among(const std::vector<Neighbour>& found, const double* z, double decay,
+                                            double cutoff, double radius_k2, double radius_d2,
+                                            CaseAddition addition, Distance2Of&& distance2_of, Initial&& initial) {
+    const double radius2 = std::max(radius_k2, radius_d2);
+    near_.clear();
+    for (const Neighbour& n : found) {
+      const double d2 = distance2_of(n);
+      if (d2 <= radius2) near_.push_back({n.id, d2});
+    }
+    return settle_visit(z, decay, cutoff, radius_k2, radius_d2, addition, initial);
+  }
+
+  /// The neighbours of the last visit (within radius_k2), the case it added
+  /// included at distance 0 whatever `addition` said: the list a search at
+  /// the visited position would find now.
+  const std::vector<Neighbour>& visited() const { return visited_; }
 
   /// Writes "TAG NUM_CASES SIZES...", then the positions and the values
   /// (agents/learned_state.h).
@@ -142,6 +153,32 @@ class CaseMemory {
             const std::string& what);
 
  private:
+  template <class Initial>
+  const std::vector<Neighbour>& settle_visit(const double* z, double decay, double cutoff, double radius_k2,
+                                             double radius_d2, CaseAddition addition, Initial& initial) {
+    traces_.decay(decay, cutoff);  // e <- lambda gamma e (eqs. 16, 22, 23: "otherwise")
+    double nearest2 = std::numeric_limits<double>::infinity();
+    for (const Neighbour& n : near_) nearest2 = std::min(nearest2, n.d2);
+    std::size_t kept = 0;  // the neighbours: within tau_k (eqs. 13, 17)
+    for (const Neighbour& n : near_)
+      if (n.d2 <= radius_k2) near_[kept++] = n;
+    near_.resize(kept);
+    visited_ = near_;
+    // Case addition criterion: d_min > tau_d (section 3.3.3).
+    if (nearest2 > radius_d2) {
+      if (full()) {
+        ++cases_refused_;
+      } else {
+        std::fill(new_values_.begin(), new_values_.end(), 0.0);
+        initial(static_cast<const std::vector<Neighbour>&>(near_), new_values_.data());
+        const std::uint32_t id = append(z, new_values_.data());
+        visited_.push_back({id, 0.0});  // the largest index: order kept
+        if (addition == CaseAddition::before) near_.push_back({id, 0.0});
+      }
+    }
+    return near_;
+  }
+
   std::size_t position_size_ = 0, stride_ = 0, max_cases_ = 0;
   std::optional<NeighbourGrid> grid_;
   std::vector<double> positions_;  ///< position_size_ per case
@@ -150,6 +187,7 @@ class CaseMemory {
   ActiveTraces traces_;
   std::size_t cases_refused_ = 0;
   std::vector<Neighbour> near_;     ///< the last gather's or visit's neighbours
+  std::vector<Neighbour> visited_;  ///< the last visit's, for visited()
   std::vector<double> new_values_;  ///< a new case's values, before it is added
 };
 

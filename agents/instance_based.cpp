@@ -48,6 +48,9 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
 
   // The candidates' action parts in search coordinates.
   z_.assign(dims_, 0.0);
+  search_z_.assign(dims_, 0.0);
+  searched_.reserve(256);
+  reuse_search_ = radius_d2_ <= radius_k2_;
   std::vector<double> point(dims_, 0.0);
   candidate_actions_.resize(candidates.size());
   for (std::size_t c = 0; c < num_candidates_; ++c) {
@@ -109,10 +112,12 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
   const std::size_t A = dims_ - state_size_;
   // The cases whose state lies within tau_k of the state, found once, then
   // filtered per candidate action; in index order, as value() sums them.
-  std::copy_n(state, state_size_, z_.data());
-  for (std::size_t k = state_size_; k < dims_; ++k) z_[k] = ranges_[k].lo;
-  space_.map(z_.data(), z_.data());
-  const std::vector<Neighbour>& near = gather(z_.data(), radius_k2_, /*state_only=*/true);
+  double* z = search_z_.data();
+  std::copy_n(state, state_size_, z);
+  for (std::size_t k = state_size_; k < dims_; ++k) z[k] = ranges_[k].lo;
+  space_.map(z, z);
+  memory_.gather(z, radius_k2_, [&](const double* c, const double* q) { return state_distance2(c, q); }, searched_);
+  const std::vector<Neighbour>& near = searched_;
   const std::vector<double>& values = memory_.values();
   if (sorted_candidates_) {
     // Case by case (in index order, so every candidate's sums are added in
@@ -129,8 +134,8 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
       const auto first = static_cast<std::size_t>(std::lower_bound(cand, cand_end, u - reach) - cand);
       const auto last = static_cast<std::size_t>(std::upper_bound(cand, cand_end, u + reach) - cand);
       for (std::size_t c = first; c < last; ++c) {
-        z_[state_size_] = cand[c];
-        const double d2 = full_distance2(c_point, z_.data(), n.d2);
+        z[state_size_] = cand[c];
+        const double d2 = full_distance2(c_point, z, n.d2);
         if (d2 <= radius_k2_) {  // eq. 13
           const double w = kernel_(d2);
           sum_w_[c] += w;
@@ -142,10 +147,10 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
     return;
   }
   for (std::size_t c = 0; c < num_candidates_; ++c) {
-    std::copy_n(&candidate_actions_[c * A], A, &z_[state_size_]);
+    std::copy_n(&candidate_actions_[c * A], A, &z[state_size_]);
     double sum_w = 0.0, sum_wq = 0.0;
     for (const Neighbour& n : near) {
-      const double d2 = full_distance2(memory_.position(n.id), z_.data(), n.d2);
+      const double d2 = full_distance2(memory_.position(n.id), z, n.d2);
       if (d2 <= radius_k2_) {  // eq. 13
         const double w = kernel_(d2);
         sum_w += w;
@@ -183,18 +188,11 @@ void InstanceBased::neighbours(const double* point, std::vector<std::uint32_t>& 
   for (const Neighbour& n : gather(z_.data(), radius_k2_, /*state_only=*/false)) out.push_back(n.id);
 }
 
-void InstanceBased::visit(const double* point, double decay, double cutoff) {
-  space_.map(point, z_.data());
-  // Decay, NN(point) within tau_k (eq. 13), and a new case when d_min > tau_d;
-  // it starts at 0 or at eq. 14's estimate there.
-  const bool estimate = parameters_.initial_value == NewCaseValue::estimate;
-  const std::vector<Neighbour>& near = memory_.visit(
-      z_.data(), decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
-      [&](const double* c, const double* q) { return full_distance2(c, q, state_distance2(c, q)); },
-      [&](const std::vector<Neighbour>& nn, double* q0) {
-        if (estimate) q0[0] = weighted_mean(nn);
-      });
+void InstanceBased::initial_value(const std::vector<Neighbour>& near, double* q0) const {
+  if (parameters_.initial_value == NewCaseValue::estimate) q0[0] = weighted_mean(near);  // eq. 14 there
+}
 
+void InstanceBased::set_traces(const std::vector<Neighbour>& near, double cutoff) {
   // Replacing traces on NN(point): e_i = K(d_i) / sum_j K(d_j) (eq. 16).
   const std::size_t n = near.size();
   weights_.resize(n);
@@ -204,6 +202,34 @@ void InstanceBased::visit(const double* point, double decay, double cutoff) {
     sum_w += weights_[j];
   }
   for (std::size_t j = 0; j < n; ++j) memory_.replace_trace(near[j].id, weights_[j] / sum_w, cutoff);
+}
+
+void InstanceBased::visit(const double* point, double decay, double cutoff) {
+  space_.map(point, z_.data());
+  // Decay, NN(point) within tau_k (eq. 13), and a new case when d_min > tau_d.
+  const std::vector<Neighbour>& near = memory_.visit(
+      z_.data(), decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+      [&](const double* c, const double* q) { return full_distance2(c, q, state_distance2(c, q)); },
+      [&](const std::vector<Neighbour>& nn, double* q0) { initial_value(nn, q0); });
+  set_traces(near, cutoff);
+}
+
+void InstanceBased::visit_candidate(std::size_t c, double decay, double cutoff) {
+  const std::size_t A = dims_ - state_size_;
+  double* z = search_z_.data();
+  std::copy_n(&candidate_actions_[c * A], A, &z[state_size_]);
+  auto initial = [&](const std::vector<Neighbour>& nn, double* q0) { initial_value(nn, q0); };
+  // Every case within tau_k (>= tau_d) of the point is within tau_k of its
+  // state: the search's neighbours of the state hold the visit's.
+  const std::vector<Neighbour>& near =
+      reuse_search_
+          ? memory_.visit_among(searched_, z, decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+                                [&](const Neighbour& n) { return full_distance2(memory_.position(n.id), z, n.d2); },
+                                initial)
+          : memory_.visit(z, decay, cutoff, radius_k2_, radius_d2_, parameters_.addition,
+                          [&](const double* p, const double* q) { return full_distance2(p, q, state_distance2(p, q)); },
+                          initial);
+  set_traces(near, cutoff);
 }
 
 }  // namespace rli

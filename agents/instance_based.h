@@ -107,6 +107,11 @@ class InstanceBased {
   /// e <- decay e (below cutoff dropped); a case at `point` if its nearest
   /// case is farther than tau_d; replacing traces on NN(point) (eq.\ 16).
   void visit(const double* point, double decay, double cutoff);
+  /// visit() at (the last evaluate_candidates() state, candidate c), from
+  /// the neighbours that search found (ReusesSearch, approximator.h).
+  void visit_candidate(std::size_t c, double decay, double cutoff);
+  /// Q at the last visited point (eq. 14 over the neighbours the visit found).
+  double visited_value() const { return weighted_mean(memory_.visited()); }
   /// Q_i += step e_i (eq. 15), step = alpha delta.
   void update(double step) { memory_.update(step); }
 
@@ -145,6 +150,10 @@ class InstanceBased {
   const std::vector<Neighbour>& gather(const double* z, double radius2, bool state_only);
   /// Eq. 14 over the given neighbours: their kernel-weighted mean value (0 for none).
   double weighted_mean(const std::vector<Neighbour>& near) const;
+  /// A new case's value from the visit's neighbours (initial_value).
+  void initial_value(const std::vector<Neighbour>& near, double* q0) const;
+  /// Replacing traces on the visit's neighbours (eq. 16).
+  void set_traces(const std::vector<Neighbour>& near, double cutoff);
 
   InstanceBasedParameters parameters_;
   std::vector<VariableRange> ranges_;
@@ -158,6 +167,11 @@ class InstanceBased {
   CaseMemory memory_;                      ///< cases at joint points, one value Q_i each
   /// Scratch, reused every call (no allocation in steady state).
   std::vector<double> z_;
+  /// The last one-step search: its point (search coordinates; the action
+  /// part that of the last candidate visited), the state's neighbours.
+  std::vector<double> search_z_;
+  std::vector<Neighbour> searched_;
+  bool reuse_search_ = false;  ///< tau_d within tau_k: the search's neighbours cover a visit's
   std::vector<double> weights_;
   std::vector<double> sum_w_, sum_wq_;  ///< per candidate, for the one-step search
   bool sorted_candidates_ = false;              ///< one action variable, candidates ascending

@@ -26,10 +26,17 @@ using bench::make_agent_context;
 constexpr int kReplications = 3;
 constexpr int kTrials = 12;
 
-ExperimentConfig load(const std::string& environment, const std::string& approximator, const std::string& skewing) {
-  return config_from_file(config_dir() + "/" + environment + "_" + approximator + ".ini",
-                          {"--skewing", skewing, "--trials", std::to_string(kTrials)});
+ExperimentConfig load(const std::string& environment, const std::string& approximator, const std::string& skewing,
+                      const std::vector<std::string>& more = {}) {
+  std::vector<std::string> options{"--skewing", skewing, "--trials", std::to_string(kTrials)};
+  options.insert(options.end(), more.begin(), more.end());
+  return config_from_file(config_dir() + "/" + environment + "_" + approximator + ".ini", options);
 }
+
+// The fast memory-based approximators reuse the one-step search's neighbours
+// for the visit and the visit's for Q(x, u); the naive ones search again.
+static_assert(ReusesSearch<InstanceBased> && ReusesSearch<CaseBased>);
+static_assert(!ReusesSearch<bench::NaiveMemory<InstanceBased>> && !ReusesSearch<bench::NaiveMemory<CaseBased>>);
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -77,13 +84,13 @@ void check_cmac(const std::string& environment, const std::string& skewing) {
 // and value() per candidate (bench::NaiveMemory).
 template <class MakeFast, class MakeNaive>
 void check_memory(const std::string& environment, const std::string& approximator, const std::string& skewing,
-                  MakeFast make_fast, MakeNaive make_naive) {
+                  MakeFast make_fast, MakeNaive make_naive, const std::vector<std::string>& more = {}) {
   const std::string file = config_dir() + "/" + environment + "_" + approximator + ".ini";
   if (!std::filesystem::exists(file)) {
     BOOST_TEST_MESSAGE("skipped: no " << file);
     return;
   }
-  const ExperimentConfig c = load(environment, approximator, skewing);
+  const ExperimentConfig c = load(environment, approximator, skewing, more);
   for (int r = 0; r < kReplications; ++r) {
     const AgentContext ctx = make_agent_context(c, static_cast<std::uint64_t>(r));
     auto fast = bench::make_sarsa(ctx, make_fast(c, ctx));
@@ -108,11 +115,14 @@ void check_memory(const std::string& environment, const std::string& approximato
   }
 }
 
-void check_instance_based(const std::string& environment, const std::string& skewing) {
-  check_memory(environment, "instance_based", skewing, bench::make_instance_based, bench::make_naive_instance_based);
+void check_instance_based(const std::string& environment, const std::string& skewing,
+                          const std::vector<std::string>& more = {}) {
+  check_memory(environment, "instance_based", skewing, bench::make_instance_based, bench::make_naive_instance_based,
+               more);
 }
-void check_case_based(const std::string& environment, const std::string& skewing) {
-  check_memory(environment, "case_based", skewing, bench::make_case_based, bench::make_naive_case_based);
+void check_case_based(const std::string& environment, const std::string& skewing,
+                      const std::vector<std::string>& more = {}) {
+  check_memory(environment, "case_based", skewing, bench::make_case_based, bench::make_naive_case_based, more);
 }
 
 }  // namespace
@@ -127,6 +137,19 @@ BOOST_AUTO_TEST_CASE(case_based_double_integrator_uniform) { check_case_based("d
 BOOST_AUTO_TEST_CASE(case_based_double_integrator_nonuniform) { check_case_based("double_integrator", "nonuniform"); }
 BOOST_AUTO_TEST_CASE(case_based_pendulum_uniform) { check_case_based("pendulum", "uniform"); }
 BOOST_AUTO_TEST_CASE(case_based_pendulum_nonuniform) { check_case_based("pendulum", "nonuniform"); }
+
+// The readings where the reuse takes its other paths: tau_d beyond the
+// smoothing parameter (the visit searches again), a new case outside the
+// visit's neighbours but inside Q(x, u)'s, new cases at the estimate.
+BOOST_AUTO_TEST_CASE(instance_based_other_readings) {
+  check_instance_based("double_integrator", "uniform", {"--instance.tau_d", "0.09"});
+  check_instance_based("pendulum", "nonuniform", {"--instance.addition", "after", "--instance.initial_value", "estimate"});
+}
+BOOST_AUTO_TEST_CASE(case_based_other_readings) {
+  check_case_based("double_integrator", "uniform", {"--case.tau_d", "0.1"});
+  check_case_based("pendulum", "nonuniform",
+                   {"--case.addition", "after", "--case.initial_value", "estimate", "--case.action_trace", "gradient"});
+}
 
 BOOST_AUTO_TEST_CASE(cmac_double_integrator_uniform) { check_cmac("double_integrator", "uniform"); }
 BOOST_AUTO_TEST_CASE(cmac_double_integrator_nonuniform) { check_cmac("double_integrator", "nonuniform"); }

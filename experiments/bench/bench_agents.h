@@ -46,6 +46,10 @@ class NaiveMemory : public M {
  public:
   using M::M;
   void evaluate_candidates(const double* state, double* q) { M::evaluate_candidates_naive(state, q); }
+  // Nothing reused either: every visit and visited value searches the memory
+  // again (SarsaAgent then calls visit(point) and value(point)).
+  void visit_candidate(std::size_t, double, double) = delete;
+  double visited_value() = delete;
 };
 
 inline InstanceBasedParameters instance_parameters(const ExperimentConfig& c) {
