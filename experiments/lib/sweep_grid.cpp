@@ -3,29 +3,9 @@
 #include <algorithm>
 
 #include "experiments/lib/cli.h"
+#include "experiments/lib/text.h"
 
 namespace rli::sweep {
-
-namespace {
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> items;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t end = text.find(separator, start);
-    items.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) return items;
-    start = end + 1;
-  }
-}
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string::npos) return "";
-  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
-}  // namespace
 
 Axis parse_axis(const std::string& argument) {
   const std::string accepted = "; accepted: KEY=V1,V2,... (values separated by '|' when they hold commas)";
@@ -33,19 +13,20 @@ Axis parse_axis(const std::string& argument) {
   if (equals == std::string::npos)
     throw cli::UsageError("--grid " + argument + ": no '='" + accepted);
   Axis axis;
-  axis.key = trim(argument.substr(0, equals));
+  const auto key = text::split(argument.substr(0, equals), '=');  // one item, trimmed
+  axis.key = key.empty() ? "" : key.front();
   if (axis.key.rfind("--", 0) == 0) axis.key.erase(0, 2);  // --grid --sarsa.alpha=... means the same
   if (axis.key.empty()) throw cli::UsageError("--grid " + argument + ": no option name before '='" + accepted);
   const std::string list = argument.substr(equals + 1);
   const char separator = list.find('|') != std::string::npos ? '|' : ',';
-  for (const auto& item : split(list, separator)) {
-    const std::string value = trim(item);
+  for (const auto& value : text::split(list, separator)) {
     if (value.empty()) throw cli::UsageError("--grid " + argument + ": an empty value" + accepted);
     if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
       throw cli::UsageError("--grid " + argument + ": the value '" + value + "' appears twice" + accepted +
                             ", each value once");
     axis.values.push_back(value);
   }
+  if (axis.values.empty()) throw cli::UsageError("--grid " + argument + ": no values after '='" + accepted);
   return axis;
 }
 

@@ -27,6 +27,7 @@
 #include "experiments/lib/sweep_figures.h"
 #include "experiments/lib/sweep_grid.h"
 #include "experiments/lib/sweep_journal.h"
+#include "experiments/lib/text.h"
 #include "experiments/report/figures.h"
 
 namespace po = boost::program_options;
@@ -70,9 +71,7 @@ std::string csv_field(const std::string& s) {
 
 // A swept value in summary.json: a number when it is one, else the text.
 nlohmann::json parameter_value(const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (!v.empty() && end == v.c_str() + v.size() && std::isfinite(x)) return x;
+  if (const auto x = text::parse_number(v)) return *x;
   return v;
 }
 
