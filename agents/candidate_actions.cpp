@@ -4,6 +4,16 @@
 
 namespace rli {
 
+std::string to_string(ActionPlacement placement) {
+  return placement == ActionPlacement::midpoints ? "midpoints" : "endpoints";
+}
+
+std::optional<ActionPlacement> parse_action_placement(const std::string& name) {
+  if (name == "midpoints") return ActionPlacement::midpoints;
+  if (name == "endpoints") return ActionPlacement::endpoints;
+  return std::nullopt;
+}
+
 std::vector<double> candidate_actions(int levels, double lo, double hi, ActionPlacement placement) {
   if (levels < 1) throw std::invalid_argument("action levels must be >= 1");
   if (!(lo < hi)) throw std::invalid_argument("action bounds: a_min must be < a_max");

@@ -8,6 +8,7 @@
 /// is the reading where both hold; `endpoints` spaces N values from lo to hi
 /// inclusive, Delta_u = (hi - lo) / (N - 1).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@ namespace rli {
 /// Where the N candidate actions lie in [lo, hi]: the N cell midpoints (the
 /// default) or N values from lo to hi inclusive (see candidate_actions.h).
 enum class ActionPlacement { midpoints, endpoints };
+
+/// The placement's name, as options and reports write it: "midpoints" or "endpoints".
+std::string to_string(ActionPlacement placement);
+/// The placement of that name; nothing for any other text.
+std::optional<ActionPlacement> parse_action_placement(const std::string& name);
 
 /// The `levels` candidate actions in [lo, hi], ascending. Throws
 /// std::invalid_argument unless levels >= 1 and lo < hi.

@@ -102,7 +102,7 @@ int main(int argc, char* argv[]) {
     rli::cli::require_range("--threads", threads, 1, 64);
     if (!(tolerance >= 0.0 && tolerance <= 1.0))
       throw rli::cli::UsageError("--tolerance = " + rli::format_number(tolerance) + " is out of range; accepted: [0, 1]");
-    if (!placement.empty() && placement != "midpoints" && placement != "endpoints")
+    if (!placement.empty() && !rli::parse_action_placement(placement))
       throw rli::cli::UsageError("--action-placement = " + placement + " is not accepted; accepted: midpoints, endpoints");
 
     if (config.empty()) config = rli::config_dir() + "/" + environment + "_cmac.ini";
@@ -119,7 +119,7 @@ int main(int argc, char* argv[]) {
     task.actions = task.config.candidates;
     if (levels > 0) task.actions.levels = levels;
     if (!placement.empty())
-      task.actions.placement = placement == "midpoints" ? rli::ActionPlacement::midpoints : rli::ActionPlacement::endpoints;
+      task.actions.placement = *rli::parse_action_placement(placement);
     std::vector<std::pair<int, int>> grids;
     if (grids_text.empty()) {
       grids.emplace_back();
@@ -138,7 +138,7 @@ int main(int argc, char* argv[]) {
 
     std::printf("optimal: %s, %d decision steps, %d actions (%s) in [%g, %g], config %s\n", environment.c_str(),
                 task.config.max_steps, task.actions.levels,
-                task.actions.placement == rli::ActionPlacement::midpoints ? "midpoints" : "endpoints",
+                rli::to_string(task.actions.placement).c_str(),
                 rli::environment_description(task.config).action[0].lo,
                 rli::environment_description(task.config).action[0].hi, config.c_str());
     std::printf("%-28s %12s %12s %6s %9s %10s %8s %8s %8s\n", "grid", "DP value", "simulated", "steps", "in bounds",

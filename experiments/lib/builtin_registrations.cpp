@@ -75,12 +75,12 @@ void register_builtins() {
       cmac_parameters);
   register_sarsa_approximator<InstanceBased, InstanceBasedParameters>(
       "instance_based", "instance", "Instance-based approximator, section 3.3.3 and Table 2 [instance]",
-      [](OptionGroup& o, InstanceBasedParameters& p) { add_instance_based_options(o.description(), p); },
+      add_instance_based_options,
       InstanceBasedParameters{}, [](const InstanceBasedParameters& p, const StateActionSpace&) { return p; },
       {"max_cases", "search"});
   register_sarsa_approximator<CaseBased, CaseBasedParameters>(
       "case_based", "case", "Case-based approximator, section 3.3.3 and Tables 3, 5 [case]",
-      [](OptionGroup& o, CaseBasedParameters& p) { add_case_based_options(o.description(), p); },
+      add_case_based_options,
       CaseBasedParameters{}, [](const CaseBasedParameters& p, const StateActionSpace&) { return p; },
       {"max_cases", "search"});
 

@@ -183,11 +183,12 @@ po::options_description experiment_options(ExperimentConfig& c) {
        "candidate actions of the one-step search (>= 1)")
       ("sarsa.action_placement",
        po::value<std::string>()
-           ->default_value(c.candidates.placement == ActionPlacement::midpoints ? "midpoints" : "endpoints")
+           ->default_value(to_string(c.candidates.placement))
            ->notifier([&c](const std::string& s) {
-             if (s == "midpoints") c.candidates.placement = ActionPlacement::midpoints;
-             else if (s == "endpoints") c.candidates.placement = ActionPlacement::endpoints;
-             else throw cli::UsageError("sarsa.action_placement = " + s + " is not accepted; accepted: midpoints, endpoints");
+             const auto placement = parse_action_placement(s);
+             if (!placement)
+               throw cli::UsageError("sarsa.action_placement = " + s + " is not accepted; accepted: midpoints, endpoints");
+             c.candidates.placement = *placement;
            }),
        "midpoints: lo + (i + 1/2)(hi - lo)/N | endpoints: N values from lo to hi inclusive");
 

@@ -4,20 +4,16 @@
 // parameter structs.
 //
 // Used by their registrations (builtin_registrations.cpp): the options are
-// added to the group of the approximator's section. Enumerated options ("instance.kernel", ...) are strings
-// converted by notifiers during po::notify; a bad value throws
-// std::invalid_argument naming the option and the accepted values.
+// added to the group of the approximator's section. A bad value of an
+// enumerated option ("instance.kernel", ...) throws std::invalid_argument
+// naming the option and the accepted values.
 
 #include <cstddef>
 
 #include "agents/case_based.h"
 #include "agents/instance_based.h"
 
-// Declared here, defined by <boost/program_options.hpp> where it is used.
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "experiments/lib/options.h"
 
 namespace rli {
 
@@ -25,13 +21,13 @@ namespace rli {
 // instance.scaling, instance.wrap_periodic, instance.initial_value,
 // instance.addition, instance.max_cases, instance.search, bound to `p`
 // (which must outlive the parse).
-void add_instance_based_options(boost::program_options::options_description& options, InstanceBasedParameters& p);
+void add_instance_based_options(OptionGroup& o, InstanceBasedParameters& p);
 
 // Options case.tau_d, case.tau_kx, case.tau_ku, case.rho, case.actions,
 // case.action_placement, case.action_spacing, case.metric, case.kernel,
 // case.threshold, case.scaling, case.wrap_periodic, case.initial_value,
 // case.addition, case.action_trace, case.max_cases, case.search.
-void add_case_based_options(boost::program_options::options_description& options, CaseBasedParameters& p);
+void add_case_based_options(OptionGroup& o, CaseBasedParameters& p);
 
 // "1,1,-1.75,1.75" -> {1, 1, -1.75, 1.75}; "identity" or "" -> {} (the
 // Euclidean distance). Throws std::invalid_argument naming case.metric.
