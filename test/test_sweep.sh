@@ -5,23 +5,9 @@
 # interrupted (SIGINT) or killed (SIGKILL, a torn journal line) sweep resumes
 # to the same sweep.csv and summary.json as an uninterrupted one.
 # Usage: test_sweep.sh SWEEP PENDULUM_CMAC CONFIG_DIR
-set -u
-sweep=$1
+source "$(dirname "$0")/support/sweep_test.sh" sweep "$1"
 main=$2
 configs=$3
-work=$(mktemp -d "${TMPDIR:-/tmp}/rli_sweep.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-strip() { grep -v -e '"wall_seconds":' -e '"date":' "$1"; }
-same_results() {  # DIR1 DIR2 WHAT
-  cmp "$1/sweep.csv" "$2/sweep.csv" || fail "$3: sweep.csv differs"
-  cmp "$1/summary.csv" "$2/summary.csv" || fail "$3: summary.csv differs"
-  diff <(strip "$1/summary.json") <(strip "$2/summary.json") >/dev/null || fail "$3: summary.json differs"
-}
 base=(--config "$configs/pendulum_cmac.ini" --skewing nonuniform)
 grid=(--grid sarsa.alpha=0.05,0.1,0.2 --grid sarsa.lambda=0.5,0.9)
 

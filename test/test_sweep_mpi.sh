@@ -4,27 +4,13 @@
 # processes run jobs; a rank killed mid-run loses no finished job, and
 # --resume under mpirun completes the sweep to the same bytes.
 # Usage: test_sweep_mpi.sh SWEEP MPIEXEC CONFIG_DIR
-set -u
-sweep=$1
+source "$(dirname "$0")/support/sweep_test.sh" sweep-mpi "$1"
 mpiexec=$2
 configs=$3
-work=$(mktemp -d "${TMPDIR:-/tmp}/rli_sweep_mpi.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
 # As root (CI containers) Open MPI needs both variables; --oversubscribe
 # allows more processes than the machine has cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 mpirun=("$mpiexec" --oversubscribe)
-strip() { grep -v -e '"wall_seconds":' -e '"date":' "$1"; }
-same_results() {  # DIR1 DIR2 WHAT
-  cmp "$1/sweep.csv" "$2/sweep.csv" || fail "$3: sweep.csv differs"
-  cmp "$1/summary.csv" "$2/summary.csv" || fail "$3: summary.csv differs"
-  diff <(strip "$1/summary.json") <(strip "$2/summary.json") >/dev/null || fail "$3: summary.json differs"
-}
 common=(--config "$configs/pendulum_cmac.ini" --skewing nonuniform
   --grid sarsa.alpha=0.05,0.1,0.2 --grid sarsa.lambda=0.5,0.9 --no-figures)
 args=("${common[@]}" --replications 4 --trials 15)
