@@ -60,6 +60,17 @@ InstanceBased::InstanceBased(InstanceBasedParameters parameters, std::vector<Var
   }
   sorted_candidates_ = action_size == 1 && !ranges_[state_size_].periodic &&
                        std::is_sorted(candidate_actions_.begin(), candidate_actions_.end());
+  if (sorted_candidates_) {
+    // (u_i - u_c)^2 for every pair of candidates, computed as
+    // full_distance2() computes the action term, so that a case sitting at
+    // a candidate's action finds the same squared distances, bit for bit.
+    action_d2_.resize(num_candidates_ * num_candidates_);
+    for (std::size_t i = 0; i < num_candidates_; ++i)
+      for (std::size_t c = 0; c < num_candidates_; ++c) {
+        const double d = space_.difference(state_size_, candidate_actions_[i], candidate_actions_[c]);
+        action_d2_[i * num_candidates_ + c] = d * d;
+      }
+  }
   sum_w_.assign(num_candidates_, 0.0);
   sum_wq_.assign(num_candidates_, 0.0);
   weights_.reserve(256);
@@ -134,12 +145,41 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
   if (sorted_candidates_) {
     // Case by case (in index order, so every candidate's sums are added in
     // the same order as value() adds them), visiting only the candidates
-    // whose action is within reach of the case's: |u_c - u_i| <= sqrt(r^2 - d_x^2).
+    // whose action is within reach of the case's.
     std::fill(sum_w_.begin(), sum_w_.end(), 0.0);
     std::fill(sum_wq_.begin(), sum_wq_.end(), 0.0);
+    index_case_actions();
     const double* cand = candidate_actions_.data();
     const double* cand_end = cand + num_candidates_;
+    const std::size_t N = num_candidates_;
+    auto add = [&](std::size_t c, double d2, double v) {
+      const double w = kernel_(d2);
+      sum_w_[c] += w;
+      sum_wq_[c] += w * v;
+    };
     for (const Neighbour& n : near) {
+      const double v = values[n.id];
+      const std::int32_t at = case_candidate_[n.id];
+      if (at >= 0) {
+        // The case sits at candidate `at`: the squared distances come from
+        // the table and grow away from `at` (the candidates are sorted), so
+        // the candidates within tau_k (eq. 13) are the run around it.
+        const auto i = static_cast<std::size_t>(at);
+        const double* row = &action_d2_[i * N];
+        for (std::size_t c = i; c < N; ++c) {
+          const double d2 = n.d2 + row[c];
+          if (d2 > radius_k2_) break;
+          add(c, d2, v);
+        }
+        for (std::size_t c = i; c-- > 0;) {
+          const double d2 = n.d2 + row[c];
+          if (d2 > radius_k2_) break;
+          add(c, d2, v);
+        }
+        continue;
+      }
+      // Elsewhere (a case added or loaded off the candidates): the
+      // candidates with |u_c - u_i| <= sqrt(r^2 - d_x^2), found by bisection.
       const double* c_point = memory_.position(n.id);
       const double reach = std::sqrt(std::max(0.0, radius_k2_ - n.d2)) * (1.0 + 1e-12) + 1e-300;
       const double u = c_point[state_size_];
@@ -148,11 +188,7 @@ void InstanceBased::evaluate_candidates(const double* state, double* q) {
       for (std::size_t c = first; c < last; ++c) {
         z[state_size_] = cand[c];
         const double d2 = full_distance2(c_point, z, n.d2);
-        if (d2 <= radius_k2_) {  // eq. 13
-          const double w = kernel_(d2);
-          sum_w_[c] += w;
-          sum_wq_[c] += w * values[n.id];
-        }
+        if (d2 <= radius_k2_) add(c, d2, v);  // eq. 13
       }
     }
     for (std::size_t c = 0; c < num_candidates_; ++c) q[c] = sum_w_[c] > 0.0 ? sum_wq_[c] / sum_w_[c] : 0.0;  // eq. 14
@@ -185,7 +221,20 @@ void InstanceBased::evaluate_candidates_naive(const double* state, double* q) {
 
 void InstanceBased::save(std::ostream& out) const { memory_.save(out, "instance_based", {dims_}); }
 
-void InstanceBased::load(std::istream& in) { memory_.load(in, "instance_based", {dims_}, "instance-based"); }
+void InstanceBased::load(std::istream& in) {
+  memory_.load(in, "instance_based", {dims_}, "instance-based");
+  case_candidate_.clear();
+}
+
+void InstanceBased::index_case_actions() {
+  const double* cand = candidate_actions_.data();
+  const double* cand_end = cand + num_candidates_;
+  for (std::size_t i = case_candidate_.size(); i < memory_.num_cases(); ++i) {
+    const double u = memory_.position(i)[state_size_];
+    const double* at = std::lower_bound(cand, cand_end, u);
+    case_candidate_.push_back(at != cand_end && *at == u ? static_cast<std::int32_t>(at - cand) : -1);
+  }
+}
 
 std::uint32_t InstanceBased::add_case(const double* point, double q) {
   if (memory_full()) throw std::length_error("instance-based: memory is full (max_cases)");

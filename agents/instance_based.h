@@ -157,6 +157,9 @@ class InstanceBased {
   double weighted_mean(const std::vector<Neighbour>& near) const;
   /// A new case's value from the visit's neighbours (initial_value).
   void initial_value(const std::vector<Neighbour>& near, double* q0) const;
+  /// Extends case_candidate_ to every case (cases are only ever appended,
+  /// and their action coordinates never move).
+  void index_case_actions();
   /// Replacing traces on the visit's neighbours (eq. 16).
   void set_traces(const std::vector<Neighbour>& near, double cutoff);
 
@@ -180,6 +183,10 @@ class InstanceBased {
   std::vector<double> weights_;
   std::vector<double> sum_w_, sum_wq_;  ///< per candidate, for the one-step search
   bool sorted_candidates_ = false;              ///< one action variable, candidates ascending
+  /// With sorted candidates: (u_i - u_c)^2 in search coordinates, row i, column c.
+  std::vector<double> action_d2_;
+  /// Per case: the candidate whose action its action equals exactly, or -1.
+  std::vector<std::int32_t> case_candidate_;
 };
 
 }  // namespace rli
