@@ -76,6 +76,23 @@ class ActiveTraces {
     for (std::size_t i = 0; i < n; ++i) w[features_[i]] += step * values_[i];
   }
 
+  /// add_to(w, step), then decay(factor, cutoff), in one pass over the list:
+  /// the same weights and traces, bit for bit (each weight takes one addition
+  /// of its undecayed trace either way), for half the memory traffic.
+  void add_to_and_decay(std::vector<double>& w, double step, double factor, double cutoff) {
+    std::size_t i = 0;
+    while (i < features_.size()) {
+      const double e = values_[i];
+      w[features_[i]] += step * e;
+      const double v = e * factor;
+      if (v < cutoff) {
+        remove_at(i);  // the last entry, not yet seen, moves to i
+      } else {
+        values_[i++] = v;
+      }
+    }
+  }
+
  private:
   void remove_at(std::size_t i) {
     slot_[features_[i]] = kNone;

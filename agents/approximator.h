@@ -64,6 +64,19 @@ concept ReusesSearch = requires(A& a, std::size_t c, double d) {
   { a.visited_value() } -> std::convertible_to<double>;
 };
 
+/// Optionally: an approximator that fuses the update with the next visit's
+/// trace decay: update_and_decay(step, decay, cutoff) is update(step) followed
+/// by the decay visit() starts with, and visit_decayed(point) /
+/// visit_candidate_decayed(c) are visit() / visit_candidate() without that
+/// decay. The agent calls them in that order only, so the results are the
+/// same bit for bit; one pass over the traces is saved per step.
+template <class A>
+concept FusesTraceDecay = requires(A& a, const double* p, std::size_t c, double d) {
+  a.update_and_decay(d, d, d);
+  a.visit_decayed(p);
+  a.visit_candidate_decayed(c);
+};
+
 /// Optionally: an approximator that stores positions in the state space
 /// (the memory-based ones' cases) moves them when the state's skewing changes
 /// (the adaptive skewing, agents/adaptive_skewing.h): f rewrites a state, in

@@ -242,22 +242,31 @@ void Cmac::load(std::istream& in) {
   traces_.clear();
 }
 
-void Cmac::set_visited_traces(double decay, double cutoff) {
-  traces_.decay(decay, cutoff);
+void Cmac::set_visited_traces() {
   for (std::uint32_t f : visited_tiles_) traces_.replace(f, trace_value_);
 }
 
 void Cmac::visit(const double* point, double decay, double cutoff) {
+  traces_.decay(decay, cutoff);
+  visit_decayed(point);
+}
+
+void Cmac::visit_decayed(const double* point) {
   active_tiles(point, visited_tiles_.data());
-  set_visited_traces(decay, cutoff);
+  set_visited_traces();
 }
 
 void Cmac::visit_candidate(std::size_t c, double decay, double cutoff) {
+  traces_.decay(decay, cutoff);
+  visit_candidate_decayed(c);
+}
+
+void Cmac::visit_candidate_decayed(std::size_t c) {
   std::size_t n = 0;
   for (std::uint32_t f : search_state_tiles_) visited_tiles_[n++] = f;
   for (std::size_t t = 0; t < action_tilings_.size(); ++t)
     visited_tiles_[n++] = index(scratch_keys_[t] + candidate_keys_[t * num_candidates_ + c]);
-  set_visited_traces(decay, cutoff);
+  set_visited_traces();
 }
 
 }  // namespace rli

@@ -118,6 +118,15 @@ class Cmac {
   }
   /// w <- w + step e, step = alpha delta.
   void update(double step) { traces_.add_to(weights_, step); }
+  /// update(step), then the decay a visit starts with (FusesTraceDecay,
+  /// approximator.h): one pass over the traces.
+  void update_and_decay(double step, double decay, double cutoff) {
+    traces_.add_to_and_decay(weights_, step, decay, cutoff);
+  }
+  /// visit() after update_and_decay(): the replacing traces only.
+  void visit_decayed(const double* point);
+  /// visit_candidate() after update_and_decay(): the replacing traces only.
+  void visit_candidate_decayed(std::size_t c);
   /// The state's skewing changed (the adaptive skewing; ResamplesStates,
   /// approximator.h): every tile of a tiling over state variables takes the
   /// weight of the tile of the same tiling that held its centre's raw state
@@ -161,7 +170,7 @@ class Cmac {
     return parameters_.memory_size == 0 ? static_cast<std::uint32_t>(key) : hashed_index(key);
   }
   std::uint32_t hashed_index(std::uint64_t key) const;
-  void set_visited_traces(double decay, double cutoff);
+  void set_visited_traces();  ///< e = 1/|F| on the visited tiles (eq. 12)
 
   /// The tile coordinate of x on one axis: floor((x - lo) * scale + offset),
   /// clamped to the axis (or wrapped when periodic). Inline, with an integer

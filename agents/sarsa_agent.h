@@ -151,9 +151,18 @@ class SarsaAgent final : public LearningAgent {
       return nullptr;
     }
     const double u = choose(real_state(*next_s, state_size_), next_point_);
-    learn(reward + parameters_.gamma * chosen_q_ - q_t);
-    point_.swap(next_point_);
-    visit();
+    const double delta = reward + parameters_.gamma * chosen_q_ - q_t;
+    if constexpr (FusesTraceDecay<Approximator>) {
+      // The update and the next visit's trace decay in one pass (approximator.h).
+      if (!std::isfinite(delta)) check_finite(delta);
+      approximator_.update_and_decay(parameters_.alpha * delta, gamma_lambda_, parameters_.trace_cutoff);
+      point_.swap(next_point_);
+      visit_decayed();
+    } else {
+      learn(delta);
+      point_.swap(next_point_);
+      visit();
+    }
     return make_action(u);
   }
 
@@ -242,6 +251,17 @@ class SarsaAgent final : public LearningAgent {
       }
     }
     approximator_.visit(point_.data(), gamma_lambda_, parameters_.trace_cutoff);
+  }
+
+  /// visit() after update_and_decay() (FusesTraceDecay).
+  void visit_decayed() {
+    if constexpr (ReusesSearch<Approximator>) {
+      if (chosen_candidate_ != kExploratory) {
+        approximator_.visit_candidate_decayed(chosen_candidate_);
+        return;
+      }
+    }
+    approximator_.visit_decayed(point_.data());
   }
 
   /// Q at point_ (the last visited pair) with the current weights.
