@@ -3,7 +3,6 @@
 #include "agents/state_action_space.h"
 #include "rlinterface/format_number.h"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,6 +14,44 @@ namespace rli {
 namespace {
 
 constexpr int kMaxActions = 1000;
+
+/// The singular values of the row-major S x S matrix m, by one-sided
+/// (Hestenes) Jacobi rotations of its columns: accurate for the small ones
+/// too, so a singular metric shows a singular value near zero. Written out
+/// because the metrics are 2 x 2 to 4 x 4 and Eigen's SVD templates cost
+/// this file most of its compile time.
+std::vector<double> singular_values(std::vector<double> m, std::size_t S) {
+  auto at = [&](std::size_t i, std::size_t j) -> double& { return m[i * S + j]; };
+  for (int sweep = 0; sweep < 60; ++sweep) {
+    bool rotated = false;
+    for (std::size_t p = 0; p + 1 < S; ++p)
+      for (std::size_t q = p + 1; q < S; ++q) {
+        double alpha = 0.0, beta = 0.0, gamma = 0.0;
+        for (std::size_t i = 0; i < S; ++i) {
+          alpha += at(i, p) * at(i, p);
+          beta += at(i, q) * at(i, q);
+          gamma += at(i, p) * at(i, q);
+        }
+        if (!(std::abs(gamma) > 1e-15 * std::sqrt(alpha * beta))) continue;
+        rotated = true;
+        const double zeta = (beta - alpha) / (2.0 * gamma);
+        const double t = (zeta >= 0.0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
+        const double c = 1.0 / std::sqrt(1.0 + t * t), s = c * t;
+        for (std::size_t i = 0; i < S; ++i) {
+          const double up = at(i, p), uq = at(i, q);
+          at(i, p) = c * up - s * uq;
+          at(i, q) = s * up + c * uq;
+        }
+      }
+    if (!rotated) break;
+  }
+  std::vector<double> sv(S, 0.0);
+  for (std::size_t j = 0; j < S; ++j) {
+    for (std::size_t i = 0; i < S; ++i) sv[j] += at(i, j) * at(i, j);
+    sv[j] = std::sqrt(sv[j]);
+  }
+  return sv;
+}
 
 }  // namespace
 
@@ -62,12 +99,9 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
         << " matrix, row-major) or none (identity)";
       throw std::invalid_argument(m.str());
     }
-    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> M(
-        metric_.data(), static_cast<Eigen::Index>(S), static_cast<Eigen::Index>(S));
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
-    const auto sv = svd.singularValues();
-    sigma_min_ = sv.minCoeff();
-    if (!(sigma_min_ > 1e-12 * sv.maxCoeff()))
+    const std::vector<double> sv = singular_values(metric_, S);
+    sigma_min_ = *std::min_element(sv.begin(), sv.end());
+    if (!(sigma_min_ > 1e-12 * *std::max_element(sv.begin(), sv.end())))
       throw std::invalid_argument("case-based: metric must be a non-singular matrix (its distance would not be a metric)");
   }
 
@@ -76,10 +110,12 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   kernel_u_ = GaussianKernel(parameters_.kernel, parameters_.tau_ku);
   radius_k2_ = squared_radius(parameters_.threshold, parameters_.tau_kx);
   radius_d2_ = squared_radius(parameters_.threshold, parameters_.tau_d);
-  // d^x <= r implies |dz| <= r / sigma_min(M): the grid's radius.
+  // d^x <= r implies |dz| <= r / sigma_min(M): the grid's radius (widened
+  // by a relative 1e-9 against sigma_min's rounding; a wider grid only
+  // looks at more cases, the neighbours it returns are the same).
   std::optional<NeighbourGrid> grid;
   if (parameters_.search == NeighbourSearch::grid)
-    grid.emplace(std::sqrt(std::max(radius_k2_, radius_d2_)) / sigma_min_, space_.grid_axes(S));
+    grid.emplace(std::sqrt(std::max(radius_k2_, radius_d2_)) / sigma_min_ * (1.0 + 1e-9), space_.grid_axes(S));
   memory_ = CaseMemory(S, stride_, parameters_.max_cases, std::move(grid));
 
   // The case actions u_j (approximator coordinates), then in search coordinates.

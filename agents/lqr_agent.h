@@ -4,7 +4,7 @@
 /// policy u* = -K (x - x_d) + u_d (eq.\ 27) for a linear system (A, B) with
 /// quadratic cost (Q, R), clipped to the action bounds. It does not learn.
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "agents/riccati.h"
 #include "agents/learning_agent.h"

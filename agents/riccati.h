@@ -4,7 +4,7 @@
 /// with dP/dt = 0, footnote 9):  Q + A^T P + P A - P B R^-1 B^T P = 0,
 /// and the LQR gain K = R^-1 B^T P (eq.\ 27).
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace rli {
 
@@ -16,8 +16,8 @@ struct LqrSolution {
 };
 
 /// Solves the CARE through the stable invariant subspace of the Hamiltonian
-/// matrix [[A, -B R^-1 B^T], [-Q, -A^T]], then polishes P with Newton
-/// (Kleinman) steps. Throws std::invalid_argument on mismatched sizes and
+/// matrix [[A, -B R^-1 B^T], [-Q, -A^T]], found with its matrix sign
+/// function, then polishes P with three Newton (Kleinman) steps. Throws std::invalid_argument on mismatched sizes and
 /// std::runtime_error when no stabilising solution exists.
 LqrSolution solve_lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                       const Eigen::MatrixXd& R);

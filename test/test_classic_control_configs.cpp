@@ -52,9 +52,9 @@ BOOST_AUTO_TEST_CASE(the_cart_pole_lqr_configuration_balances_from_upright_and_f
   const rli::ReplicationResult r = rli::run_replication(tilted, 0);
   BOOST_TEST(r.trials[0].steps == tilted.max_steps);
   BOOST_TEST(r.trials[0].in_bounds);
-  // Without control the tilted pole falls within a second.
+  // Without control (at most 1 mN) the tilted pole falls within a second.
   const rli::ExperimentConfig falls = rli::config_from_file(
-      suite_config("cart_pole_lqr"), {"--replications", "1", "--cart_pole.theta0", "0.2", "--cart_pole.force_max", "1e-9"});
+      suite_config("cart_pole_lqr"), {"--replications", "1", "--cart_pole.theta0", "0.2", "--cart_pole.force_max", "1e-3"});
   const rli::ReplicationResult f = rli::run_replication(falls, 0);
   BOOST_TEST(f.trials[0].steps < 50);
   BOOST_TEST(!f.trials[0].in_bounds);

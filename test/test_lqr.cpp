@@ -1,4 +1,5 @@
 #define BOOST_TEST_MODULE lqr
+#include <Eigen/Eigenvalues>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 
