@@ -40,6 +40,19 @@ BOOST_AUTO_TEST_CASE(riccati_in_the_papers_state_order_and_a_random_system) {
   BOOST_CHECK_THROW(rli::solve_lqr(A3, B, Q3, R3), std::invalid_argument);
 }
 
+BOOST_AUTO_TEST_CASE(riccati_of_the_cart_pole_and_a_degenerate_weight) {
+  // The cart-pole linearised about upright (unstable): the gain stabilises it.
+  // Barto, Sutton & Anderson (1983): g, cart and pole masses, half length, 10 N, 2.4 m, 12 degrees.
+  const auto p = rli::LqrParameters::cart_pole(9.8, 1.0, 0.1, 0.5, 10.0, 2.4, 12.0 * 3.14159265358979 / 180.0);
+  const auto s = rli::solve_lqr(p.A, p.B, p.Q, p.R);
+  BOOST_TEST(rli::riccati_residual(p.A, p.B, p.Q, p.R, s.P).cwiseAbs().maxCoeff() < 1e-9);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(p.A - p.B * s.K);
+  for (int i = 0; i < 4; ++i) BOOST_TEST(es.eigenvalues()(i).real() < 0.0);
+  // A control weight of 1e18 leaves the Hamiltonian's eigenvalues on the
+  // imaginary axis to working precision: refused, not a meaningless gain.
+  BOOST_CHECK_THROW(rli::solve_lqr(p.A, p.B, p.Q, Eigen::MatrixXd{{1e18}}), std::runtime_error);
+}
+
 namespace {
 using rli::test_support::CostSimulation;
 }  // namespace
