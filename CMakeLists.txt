@@ -32,6 +32,9 @@ option(RLI_WERROR "Treat compiler warnings as errors (the project's own targets 
 option(RLI_UNITY_BUILD "Compile each library's sources in batches (unity build)" ON)
 if(RLI_TOP_LEVEL)
   set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  # A static library's sources compile without waiting for the libraries it
+  # links (only the programs' links wait): both cores stay busy in a fresh build.
+  set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -122,7 +125,7 @@ endif()
 # P/include/<folder>/<header>.h, P/lib/librli_*.a and P/lib/cmake/rli/ with
 # rliConfig.cmake, its version file and the exported targets rli::rlinterface,
 # rli::environments, rli::agents, rli::testing (and rli::report,
-# rli::experiments when RLI_BUILD_EXPERIMENTS is on).
+# rli::experiments, rli::sweep when RLI_BUILD_EXPERIMENTS is on).
 if(RLI_INSTALL)
   include(CMakePackageConfigHelpers)
   get_property(rli_targets GLOBAL PROPERTY RLI_PACKAGE_TARGETS)
@@ -150,7 +153,7 @@ if(RLI_INSTALL)
   file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/rliConfig.cmake @ONLY CONTENT [=[
 # rli @PROJECT_VERSION@: find_package(rli CONFIG REQUIRED), then link
 # rli::rlinterface, rli::environments, rli::agents, rli::testing
-# (and rli::experiments when it was built).
+# (and rli::report, rli::experiments, rli::sweep when they were built).
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.3 NO_MODULE)
 set(rli_HAS_EXPERIMENTS @RLI_BUILD_EXPERIMENTS@)

@@ -28,11 +28,6 @@ rli_library(NAME rli_experiments EXPORT_NAME experiments SOURCES
   lib/registry.cpp lib/registry.h
   lib/results_io.cpp lib/results_io.h
   lib/runner.cpp lib/runner.h
-  lib/sweep_figures.cpp lib/sweep_figures.h
-  lib/sweep_grid.cpp lib/sweep_grid.h
-  lib/sweep_journal.cpp lib/sweep_journal.h
-  lib/sweep_main.cpp lib/sweep_main.h
-  lib/sweep_scheduler.cpp lib/sweep_scheduler.h
   lib/text.cpp lib/text.h)
 target_link_libraries(rli_experiments PUBLIC rli::agents rli::environments rli::rlinterface rli::report
   Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
@@ -50,6 +45,16 @@ add_custom_target(rli_git_commit
 add_dependencies(rli_experiments rli_git_commit)
 target_include_directories(rli_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
+# The sweep over a parameter grid (doc/SWEEPS.md) in a library of its own:
+# the main jobs do not sweep, so `make run` does not compile it.
+rli_library(NAME rli_sweep EXPORT_NAME sweep SOURCES
+  lib/sweep_figures.cpp lib/sweep_figures.h
+  lib/sweep_grid.cpp lib/sweep_grid.h
+  lib/sweep_journal.cpp lib/sweep_journal.h
+  lib/sweep_main.cpp lib/sweep_main.h
+  lib/sweep_scheduler.cpp lib/sweep_scheduler.h)
+target_link_libraries(rli_sweep PUBLIC rli::experiments)
+
 foreach(main experiment lqr double_integrator_cmac pendulum_cmac double_integrator_instance_based
     double_integrator_case_based pendulum_case_based pendulum_instance_based reproduce optimal suite
     adaptive_comparison)
@@ -61,7 +66,7 @@ endforeach()
 # rli::experiments or the package); without it the sweep runs on threads.
 option(RLI_WITH_MPI "Build the sweep with MPI when an MPI library is found" ON)
 add_executable(sweep sweep.cpp)
-target_link_libraries(sweep PRIVATE rli::experiments rli_build_options)
+target_link_libraries(sweep PRIVATE rli::sweep rli_build_options)
 if(RLI_WITH_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no deprecated C++ bindings
   find_package(MPI COMPONENTS CXX)

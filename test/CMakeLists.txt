@@ -68,7 +68,7 @@ rli_add_test(NAME test_text SOURCES ${T}/test_text.cpp LIBS rli::experiments)
 rli_add_test(NAME test_optimal SOURCES ${T}/test_optimal.cpp LIBS rli::experiments)
 add_test(NAME optimal_bad_input COMMAND bash ${T}/test_optimal_bad_input.sh $<TARGET_FILE:optimal>)
 set_tests_properties(optimal_bad_input PROPERTIES LABELS robustness TIMEOUT 120)
-rli_add_test(NAME test_sweep_grid SOURCES ${T}/test_sweep_grid.cpp LIBS rli::experiments)
+rli_add_test(NAME test_sweep_grid SOURCES ${T}/test_sweep_grid.cpp LIBS rli::sweep)
 
 # Fast and naive approximators give bit-identical per-trial results, and the
 # benchmark runs in smoke mode (no timing assertions).
