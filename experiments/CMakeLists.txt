@@ -29,6 +29,18 @@ rli_library(NAME rli_experiments EXPORT_NAME experiments SOURCES
   lib/results_io.cpp lib/results_io.h
   lib/runner.cpp lib/runner.h
   lib/text.cpp lib/text.h)
+# Two unity batches of about equal compile time (one per core of a 2-core
+# machine; sorted by name, the first 16 sources took 25 s and the rest 14 s).
+if(RLI_UNITY_BUILD)
+  set_target_properties(rli_experiments PROPERTIES UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(lib/builtin_registrations.cpp lib/config.cpp lib/plan_run.cpp
+    lib/optimal_results.cpp lib/agent_file.cpp lib/cli.cpp lib/cmac_options.cpp lib/factory.cpp
+    lib/interrupt.cpp lib/state_grid.cpp lib/text.cpp lib/registry.cpp PROPERTIES UNITY_GROUP first)
+  set_source_files_properties(lib/experiment_main.cpp lib/main_job.cpp lib/results_io.cpp
+    lib/checkpoint.cpp lib/options.cpp lib/memory_agents.cpp lib/runner.cpp lib/optimal_baseline.cpp
+    lib/optimal_control.cpp lib/paper_configurations.cpp lib/output_file.cpp lib/progress.cpp
+    lib/suite_configurations.cpp PROPERTIES UNITY_GROUP second)
+endif()
 target_link_libraries(rli_experiments PUBLIC rli::agents rli::environments rli::rlinterface rli::report
   Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
 # Where the paper's INI files are: this source tree, else the installed copy
