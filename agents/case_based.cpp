@@ -110,12 +110,13 @@ CaseBased::CaseBased(CaseBasedParameters parameters, std::vector<VariableRange> 
   kernel_u_ = GaussianKernel(parameters_.kernel, parameters_.tau_ku);
   radius_k2_ = squared_radius(parameters_.threshold, parameters_.tau_kx);
   radius_d2_ = squared_radius(parameters_.threshold, parameters_.tau_d);
-  // d^x <= r implies |dz| <= r / sigma_min(M): the grid's radius (widened
-  // by a relative 1e-9 against sigma_min's rounding; a wider grid only
-  // looks at more cases, the neighbours it returns are the same).
+  // d^x <= r implies |dz| <= r / sigma_min(M): the grid's radius (with a
+  // metric, widened by a relative 1e-9 against sigma_min's rounding; a wider
+  // grid only looks at more cases, the neighbours it returns are the same).
   std::optional<NeighbourGrid> grid;
   if (parameters_.search == NeighbourSearch::grid)
-    grid.emplace(std::sqrt(std::max(radius_k2_, radius_d2_)) / sigma_min_ * (1.0 + 1e-9), space_.grid_axes(S));
+    grid.emplace(std::sqrt(std::max(radius_k2_, radius_d2_)) / sigma_min_ * (metric_.empty() ? 1.0 : 1.0 + 1e-9),
+                 space_.grid_axes(S));
   memory_ = CaseMemory(S, stride_, parameters_.max_cases, std::move(grid));
 
   // The case actions u_j (approximator coordinates), then in search coordinates.
