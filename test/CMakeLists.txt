@@ -74,6 +74,9 @@ rli_add_test(NAME test_sweep_grid SOURCES ${T}/test_sweep_grid.cpp LIBS rli::swe
 # benchmark runs in smoke mode (no timing assertions).
 rli_add_test(NAME test_naive_equivalence SOURCES ${T}/test_naive_equivalence.cpp LIBS rli::experiments)
 add_test(NAME bench_smoke COMMAND bench --smoke --output ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke.json)
+add_test(NAME count_instructions COMMAND sh ${T}/test_count_instructions.sh
+  ${PROJECT_SOURCE_DIR}/experiments/bench/count_instructions.sh $<TARGET_FILE:reproduce>)
+set_tests_properties(count_instructions PROPERTIES SKIP_RETURN_CODE 77 LABELS slow TIMEOUT 300)
 add_test(NAME bench_memory_scaling_smoke COMMAND bench_memory_scaling --smoke
   --output ${CMAKE_CURRENT_BINARY_DIR}/bench_memory_scaling_smoke.csv)
 add_test(NAME bench_memory_scaling_bad_steps COMMAND bench_memory_scaling --steps 0)
