@@ -118,7 +118,7 @@ Cmac::Cmac(CmacParameters parameters, std::vector<VariableRange> ranges, std::si
                 point.begin() + static_cast<std::ptrdiff_t>(state_size_));
     for (std::size_t t = 0; t < action_tilings_.size(); ++t) {
       const Tiling& tl = action_tilings_[t];
-      candidate_keys_[t * num_candidates_ + c] = key(tl, point.data(), tl.state_axes, tl.axes.size());
+      candidate_keys_[c * action_tilings_.size() + t] = key(tl, point.data(), tl.state_axes, tl.axes.size());
     }
   }
 }
@@ -203,18 +203,20 @@ void Cmac::evaluate_candidates(const double* state, double* q) {
     const Tiling& tl = action_tilings_[t];
     scratch_keys_[t] = tl.base + key(tl, state, 0, tl.state_axes);
   }
-  const std::size_t C = num_candidates_;
-  for (std::size_t c = 0; c < C; ++c) q[c] = partial;
-  // Same summation order per candidate as value(): tiling by tiling.
-  for (std::size_t t = 0; t < action_tilings_.size(); ++t) {
-    const std::uint64_t s = scratch_keys_[t];
-    const std::uint64_t* ck = &candidate_keys_[t * C];
+  // Candidate by candidate, its sum in a register; the same summation order
+  // as value(): the state tilings' partial sum, then tiling by tiling.
+  const std::size_t T = action_tilings_.size();
+  const std::uint64_t* s = scratch_keys_.data();
+  const double* w = weights_.data();
+  for (std::size_t c = 0; c < num_candidates_; ++c) {
+    const std::uint64_t* ck = &candidate_keys_[c * T];
+    double sum = partial;
     if (parameters_.memory_size == 0) {
-      const double* w = weights_.data() + s;
-      for (std::size_t c = 0; c < C; ++c) q[c] += w[ck[c]];
+      for (std::size_t t = 0; t < T; ++t) sum += w[s[t] + ck[t]];
     } else {
-      for (std::size_t c = 0; c < C; ++c) q[c] += weights_[hashed_index(s + ck[c])];
+      for (std::size_t t = 0; t < T; ++t) sum += w[hashed_index(s[t] + ck[t])];
     }
+    q[c] = sum;
   }
 }
 
@@ -265,7 +267,7 @@ void Cmac::visit_candidate_decayed(std::size_t c) {
   std::size_t n = 0;
   for (std::uint32_t f : search_state_tiles_) visited_tiles_[n++] = f;
   for (std::size_t t = 0; t < action_tilings_.size(); ++t)
-    visited_tiles_[n++] = index(scratch_keys_[t] + candidate_keys_[t * num_candidates_ + c]);
+    visited_tiles_[n++] = index(scratch_keys_[t] + candidate_keys_[c * action_tilings_.size() + t]);
   set_visited_traces();
 }
 

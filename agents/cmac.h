@@ -195,7 +195,7 @@ class Cmac {
   std::size_t num_candidates_;
   std::vector<Tiling> state_tilings_;   ///< no action variable
   std::vector<Tiling> action_tilings_;  ///< at least one action variable
-  std::vector<std::uint64_t> candidate_keys_;  ///< [action tiling][candidate]
+  std::vector<std::uint64_t> candidate_keys_;  ///< [candidate][action tiling]
   std::vector<double> naive_candidates_;       ///< the candidates' actions, for the naive path
   std::vector<double> weights_;
   ActiveTraces traces_;
