@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "agents/active_traces.h"
 #include "agents/cmac.h"
 #include "rlinterface/random.h"
 
@@ -98,6 +99,33 @@ BOOST_AUTO_TEST_CASE(fast_one_step_search_equals_per_action_evaluation_bit_for_b
       for (int c = 0; c < 25; ++c) BOOST_TEST(fast[c] == naive[c]);  // exact equality
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(the_fused_update_and_decay_equal_the_two_passes_bit_for_bit) {
+  // ActiveTraces::add_to_and_decay against add_to then decay: the same
+  // weights and the same traces (some decay below the cut-off and go).
+  rli::Random random(11);
+  rli::ActiveTraces two, fused;
+  two.resize(200);
+  fused.resize(200);
+  for (std::uint32_t f = 0; f < 200; f += 3) {
+    const double e = random.uniform() < 0.3 ? 1.5e-3 * random.uniform() : random.uniform();
+    two.replace(f, e);
+    fused.replace(f, e);
+  }
+  std::vector<double> w_two(200), w_fused;
+  for (double& w : w_two) w = random.uniform(-1.0, 1.0);
+  w_fused = w_two;
+  const double step = 0.37, factor = 0.495, cutoff = 1e-3;
+  for (int round = 0; round < 6; ++round) {
+    two.add_to(w_two, step);
+    two.decay(factor, cutoff);
+    fused.add_to_and_decay(w_fused, step, factor, cutoff);
+    BOOST_TEST(w_fused == w_two, tt::per_element());  // exact equality
+    BOOST_TEST(fused.size() == two.size());
+    for (std::uint32_t f = 0; f < 200; ++f) BOOST_TEST(fused.get(f) == two.get(f));
+  }
+  BOOST_TEST(two.size() < 67u);  // the cut-off removed some
 }
 
 BOOST_AUTO_TEST_CASE(replacing_traces_and_the_update) {
