@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "experiments/bench/bench_agents.h"
+#include "git_commit.h"  // generated: RLI_GIT_COMMIT
 #include "experiments/lib/cli.h"
 #include "experiments/lib/config.h"
 #include "experiments/lib/paper_configurations.h"
@@ -472,7 +473,7 @@ int run(const Options& o) {
     json doc = {{"program", "bench"},
                 {"mode", o.smoke ? "smoke" : "full"},
                 {"date", today()},
-                {"commit", RLI_BENCH_COMMIT},
+                {"commit", RLI_GIT_COMMIT},
                 {"compiler", __VERSION__},
                 {"flags", RLI_BENCH_FLAGS},
                 {"machine",
