@@ -183,8 +183,14 @@ class Cmac {
     auto c = static_cast<std::int64_t>(z);      // truncation toward zero ...
     if (static_cast<double>(c) > z) --c;        // ... made a floor
     if (a.periodic) {
-      c %= a.tiles;
-      return c < 0 ? c + a.tiles : c;
+      // c mod tiles for c in [-1, tiles + 1], without a division (a 64-bit
+      // idiv costs tens of cycles, and a periodic axis is in most pendulum tilings).
+      if (c < 0) return c + a.tiles;
+      if (c >= a.tiles) {
+        c -= a.tiles;
+        if (c >= a.tiles) c -= a.tiles;  // only when tiles == 1
+      }
+      return c;
     }
     return c < 0 ? 0 : (c >= a.tiles ? a.tiles - 1 : c);
   }
