@@ -67,8 +67,9 @@ Dense identity(std::size_t n) {
 }
 
 /// Solves M X = Y by Gaussian elimination with partial pivoting; |det M| into
-/// *abs_det when asked. Throws std::runtime_error naming `what` when M is
-/// singular to working precision.
+/// *abs_det when asked. Throws std::runtime_error naming `what` when a pivot
+/// vanishes (below 1e-300 of M's largest entry); near-singular systems are
+/// left to the callers' convergence and residual checks.
 Dense solve(Dense m, Dense y, const char* what, double* abs_det = nullptr) {
   const std::size_t n = m.rows;
   double scale = 0.0;
